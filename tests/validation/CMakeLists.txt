@@ -14,4 +14,6 @@ endfunction()
 
 sph_validation(HydrostaticTank "validation;quick")
 sph_validation(StandingWavePeriod "validation;quick")
+# DamBreakMartinMoyce, SolitaryWaveFlatBottom and SlopingTankAtRest do not pass yet (see the head
+# of sph/sph_validation_test.cpp); they are registered here once they do.
 add_subdirectory(pfem)
