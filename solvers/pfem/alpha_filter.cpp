@@ -29,6 +29,12 @@ std::vector<std::uint8_t> wet_walls(const std::vector<Triangle>& delaunay, std::
   return out;
 }
 
+bool within_alpha(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags, double h, const AlphaRules& rules) {
+  const bool interior = std::none_of(t.begin(), t.end(), [&](std::int32_t i) { return flags.wall[i] || flags.surface[i]; });
+  const double factor = interior ? rules.interior_factor : rules.boundary_factor;
+  return circumradius(x[t[0]], x[t[1]], x[t[2]]) < rules.alpha * h * factor;
+}
+
 bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const Vec2> v,
                    const NodeFlags& flags, double h, const AlphaRules& rules) {
   int walls = 0, surface = 0, dry = 0;
@@ -38,9 +44,7 @@ bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const V
     dry += flags.wall[i] && !flags.wet[i];
   }
   if (walls == 3 || (walls == 2 && dry > 0)) return false;
-  const bool interior = walls == 0 && surface == 0;
-  const double factor = interior ? rules.interior_factor : rules.boundary_factor;
-  if (circumradius(x[t[0]], x[t[1]], x[t[2]]) >= rules.alpha * h * factor) return false;
+  if (!within_alpha(t, x, flags, h, rules)) return false;
   if (surface == 3) {
     double lo = INFINITY, hi = 0;
     for (const auto i : t) {

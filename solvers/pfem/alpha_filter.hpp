@@ -40,6 +40,9 @@ struct NodeFlags {
 std::vector<std::uint8_t> wet_walls(const std::vector<Triangle>& delaunay, std::span<const std::uint8_t> wall,
                                     std::span<const std::uint8_t> surface, std::span<const std::uint8_t> wet);
 
+// The circumradius test alone: R < alpha h f.
+bool within_alpha(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags, double h, const AlphaRules& rules);
+
 bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const Vec2> v,
                    const NodeFlags& flags, double h, const AlphaRules& rules);
 

@@ -29,6 +29,11 @@ struct RegularisationCount {
 };
 
 // outside(x): whether a fluid node at x is out of the water's domain.
+// The removal part alone: 1 for each node that the rules above remove.
+std::vector<std::uint8_t> nodes_to_remove(const NodeSet& nodes, const FluidMesh& mesh, double h,
+                                          const RegularisationRules& rules,
+                                          const std::function<bool(const Vec2&)>& outside);
+
 RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, double h,
                                      const RegularisationRules& rules,
                                      const std::function<bool(const Vec2&)>& outside);

@@ -47,6 +47,7 @@ RunCounters counters_of(const pfem::PfemSimulation& sim, double loop_wall_s) {
   c.extra["mean_iterations_per_step"] =
       c.steps > 0 ? static_cast<double>(sim.total_iterations()) / static_cast<double>(c.steps) : 0.0;
   c.extra["retries"] = sim.retries();
+  c.extra["remeshes"] = sim.remeshes();
   c.extra["remesh_s"] = sim.cost().remesh;
   c.extra["assembly_s"] = sim.cost().assembly;
   c.extra["solve_s"] = sim.cost().solve;
@@ -66,7 +67,7 @@ int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threa
   RunFolder folder(out_dir, scene, "pfem", to_json(scene.pfem), used_threads);
   CsvSeriesWriter remesh(folder.dir() / "remesh.csv",
                          {"time_s", "fluid_area_m2", "remesh_area_change_m2", "remesh_area_change_total_m2",
-                          "nodes", "iterations"});
+                          "nodes", "iterations", "remeshes"});
 
   const OutputRates& rates = scene.output;
   const double t0 = scene.time.start;
@@ -83,7 +84,7 @@ int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threa
       folder.series().write_row(row);
       row = {t, d.fluid_area, sim.last_remesh_area_change(), sim.total_remesh_area_change(),
              static_cast<double>(sim.nodes().size()),
-             static_cast<double>(sim.last_iterations())};
+             static_cast<double>(sim.last_iterations()), static_cast<double>(sim.remeshes())};
       remesh.write_row(row);
     }
     if (snapshots.due(t)) write_snapshot(folder.snapshots(), sim);

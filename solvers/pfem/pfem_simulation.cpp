@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/scene/input_error.hpp"
 #include "core/waves/paddle_law.hpp"
+#include "pfem/mesh_fitness.hpp"
 #include "pfem/p1_triangle.hpp"
 
 namespace tf::pfem {
@@ -43,8 +43,6 @@ double mean_edge(const std::array<Vec2, 3>& x) {
 
 PfemSimulation::PfemSimulation(const Scene& scene, std::unique_ptr<PaddleLaw> paddle, int threads)
     : scene_(scene), paddle_(std::move(paddle)), h_(scene.dx), t_(scene.time.start), threads_(std::max(1, threads)) {
-  if (scene.pfem.remesh != RemeshPolicy::every_step)
-    throw InputError(scene.file, 0, "pfem.remesh", "\"every_step\" (remeshing on a quality test is not implemented)");
   fluid_.rho = scene.fluid.rho;
   fluid_.mu = scene.fluid.mu;
   fluid_.bulk = scene.pfem.bulk_modulus;
@@ -124,6 +122,17 @@ void PfemSimulation::remesh() {
   pressure_solver_->analyze(pressure_pattern_.zero_matrix());
   remesh_area_change_ = first ? 0.0 : mesh_area(mesh_.triangles, nodes_.x) - area_old;
   remesh_area_change_total_ += remesh_area_change_;
+  x_remeshed_ = nodes_.x;
+  ++remeshes_;
+}
+
+bool PfemSimulation::mesh_needs_rebuild() const {
+  if (scene_.pfem.remesh == RemeshPolicy::every_step) return true;
+  const NodeFlags flags{wall_, nodes_.surface, nodes_.wet};
+  if (!mesh_still_fit(mesh_.triangles, nodes_.x, x_remeshed_, flags, h_, alpha_, scene_.pfem.remesh_displacement))
+    return true;
+  const auto remove = nodes_to_remove(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); });
+  return std::find(remove.begin(), remove.end(), 1) != remove.end();
 }
 
 double PfemSimulation::choose_dt() const {
@@ -266,7 +275,7 @@ bool PfemSimulation::iterate(double dt) {
 }
 
 std::optional<std::string> PfemSimulation::step() {
-  remesh();
+  if (mesh_needs_rebuild()) remesh();
   double dt = choose_dt();
   const NodeSet saved = nodes_;
   bool retried = false;

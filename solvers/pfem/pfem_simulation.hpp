@@ -2,6 +2,8 @@
 // One PFEM run in memory (issue 4; pfem.md). Each step:
 //   1. remesh: node removal/insertion on the last mesh (node_regularisation.hpp), Delaunay
 //      triangulation of all nodes, alpha-shape filter, boundary and free-surface detection;
+//      every step (remesh = "every_step") or when the last mesh no longer fits the nodes
+//      (remesh = "on_quality": mesh_fitness.hpp, or a node that regularisation would remove);
 //   2. dt = min(dt_max, courant h / |v|max, time left);
 //   3. iterate (at least twice, at most max_iterations): momentum for v with p frozen, node
 //      update x = x_n + dt/2 (v_n + v), a Newton step of continuity for p (fic_terms.hpp), until
@@ -14,8 +16,7 @@
 // Wall nodes carry prescribed velocities (zero, or the paddle's); the free-surface nodes keep
 // their continuity rows with the FIC free-surface term (fic_terms.hpp) pulling their pressure
 // to 0; isolated nodes fly ballistically (v += g dt) with p = 0. The size field is
-// uniform (h = dx); only remesh = "every_step" is implemented (the constructor throws
-// InputError for "on_quality").
+// uniform (h = dx).
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,6 +72,7 @@ public:
   int last_iterations() const { return last_iterations_; }
   long total_iterations() const { return total_iterations_; }
   long retries() const { return retries_; }
+  long remeshes() const { return remeshes_; }  // including the initial mesh
   double last_remesh_area_change() const { return remesh_area_change_; }
   // Sum of every remesh's area change since the start (the rest of the drift is the steps').
   double total_remesh_area_change() const { return remesh_area_change_total_; }
@@ -87,6 +89,7 @@ public:
 
 private:
   void remesh();
+  bool mesh_needs_rebuild() const;
   bool iterate(double dt);  // true when converged
   void place_walls(double t, NodeSet& nodes) const;
   double choose_dt() const;
@@ -109,7 +112,8 @@ private:
   std::unique_ptr<SpdSolver> momentum_solver_, pressure_solver_;
   double t_ = 0, dt_ = 0, dt_cap_ = 0, area0_ = 0, remesh_area_change_ = 0,
          remesh_area_change_total_ = 0;
-  long steps_ = 0, total_iterations_ = 0, retries_ = 0;
+  std::vector<Vec2> x_remeshed_;  // node positions at the last remesh
+  long steps_ = 0, total_iterations_ = 0, retries_ = 0, remeshes_ = 0;
   int last_iterations_ = 0;
   int threads_ = 1;
   CostSplit cost_;

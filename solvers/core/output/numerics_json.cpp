@@ -33,6 +33,7 @@ nlohmann::json to_json(const PfemOptions& o) {
       {"dt_max", o.dt_max},
       {"dt_floor", o.dt_floor},
       {"remesh", to_string(o.remesh)},
+      {"remesh_displacement", o.remesh_displacement},
       {"linear_solver", to_string(o.linear_solver)},
       {"max_area_drift", o.max_area_drift},
   };

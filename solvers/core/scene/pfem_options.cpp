@@ -24,6 +24,9 @@ PfemOptions parse_pfem_options(TomlTable& t) {
   o.dt_floor = t.positive_or("dt_floor", o.dt_floor);
   if (o.dt_floor >= o.dt_max) t.fail("dt_floor", "expected a dt floor below dt_max");
   o.remesh = read_choice(t, "remesh", kRemesh, o.remesh);
+  o.remesh_displacement = t.positive_or("remesh_displacement", o.remesh_displacement);
+  if (o.remesh_displacement > 1.0)
+    t.fail("remesh_displacement", "expected a fraction of the node spacing, above 0 and at most 1");
   o.linear_solver = read_choice(t, "linear_solver", kSolvers, o.linear_solver);
   o.max_area_drift = t.positive_or("max_area_drift", o.max_area_drift);
   t.finish();

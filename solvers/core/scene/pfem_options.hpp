@@ -19,7 +19,9 @@ struct PfemOptions {
   double courant = 0.5;               // node displacement per step over local spacing
   double dt_max = 1e-3;               // s
   double dt_floor = 1e-7;             // s; a step that fails below this: unstable
-  RemeshPolicy remesh = RemeshPolicy::every_step;   // on_quality: not implemented (PFEM rejects it)
+  RemeshPolicy remesh = RemeshPolicy::every_step;   // or on_quality: only when the mesh needs it
+  double remesh_displacement = 0.25;  // on_quality: remesh once a node has moved this many
+                                      // spacings since the last remesh
   PfemLinearSolver linear_solver = PfemLinearSolver::cholmod;  // the pressure system's solver
   double max_area_drift = 0.05;       // relative fluid-area change: above this, unstable
 };
