@@ -14,6 +14,7 @@ endfunction()
 
 sph_validation(HydrostaticTank "validation;quick")
 sph_validation(StandingWavePeriod "validation;quick")
-# DamBreakMartinMoyce, SolitaryWaveFlatBottom and SlopingTankAtRest do not pass yet (see the head
-# of sph/sph_validation_test.cpp); they are registered here once they do.
+sph_validation(SolitaryWaveFlatBottom "validation")  # about 70 s on one core
+# DamBreakMartinMoyce and SlopingTankAtRest do not pass yet (see the head of
+# sph/sph_validation_test.cpp); they are registered here once they do.
 add_subdirectory(pfem)

@@ -2,15 +2,15 @@
 // tests/validation/sph in memory with SphSimulation and checks the acceptance numbers of the
 // issue; the thresholds are the acceptance and are not to be loosened.
 //
-// The solver does not pass three of them yet; they are DISABLED_ (run them with
+// The solver does not pass two of them yet; they are DISABLED_ (run them with
 // --gtest_also_run_disabled_tests) and not registered with CTest until it does:
 // - dam break at dx = 0.04: the front runs 12-15 % ahead of Martin & Moyce at T = 1-1.2 and
 //   within 8-11 % from T = 2 (no-slip walls with laminar viscosity: 12-14 %; dx = 0.02:
-//   14-17 %, so it is not resolution); an inviscid column without the gate's release;
-// - solitary wave at dx = 0.01: crest speed +2.7 %, height change -5.7 % with alpha = 0.02
-//   (dx = 0.005: +1.3 %, -6.0 %, 9 minutes on one core; alpha = 0.01 at dx = 0.01: +3.6 %,
-//   -1.0 %): the speed error halves with dx, the height loss is the artificial viscosity;
+//   14-17 %; h/dx = 2.0: 10-13 %); an inviscid column without the gate's release;
 // - still water over a 1:10 beach: the largest speed reaches 1.3 % of sqrt(g h) (1 % asked).
+// The solitary wave passes with h/dx = 2.0 and alpha = 0.005 (its scene says why); with the
+// defaults the solitary benchmarks use (h/dx 1.5, alpha 0.02) the same wave runs 2.7 % fast
+// and loses 5.7 % of its height.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -92,7 +92,7 @@ TEST(SphValidation, StandingWavePeriod) {
   validation::expect_standing_wave_period(scene, g.t, g.eta);
 }
 
-TEST(SphValidation, DISABLED_SolitaryWaveFlatBottom) {
+TEST(SphValidation, SolitaryWaveFlatBottom) {
   const Scene scene = validation_scene("solitary_flat.toml");
   SphSimulation sim(scene, make_moving_paddle_law(scene));
   validation::GaugeSeries g;
