@@ -2,12 +2,10 @@
 // tests/validation/pfem in memory with PfemSimulation and checks the acceptance numbers of the
 // issue; the thresholds are the acceptance and are not to be loosened.
 //
-// The solver does not pass two of them yet; they are DISABLED_ (run them with
+// The solver does not pass one of them yet; it is DISABLED_ (run it with
 // --gtest_also_run_disabled_tests) and not registered with CTest until it does:
-// - dam break: the front runs 13-16 % ahead of Martin & Moyce at dx = 0.04 (10-20 % at 0.02)
-//   and the fluid area changes by 1.7 % (limit 1 %);
-// - standing wave: the fluid area drifts (nodes lost at the wall contact points), 5 % by
-//   2.6 s, which ends the run.
+// - dam break: the front runs 16-26 % ahead of Martin & Moyce at dx = 0.04 and the fluid area
+//   changes by 3.8 % (limit 1 %).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -66,7 +64,7 @@ TEST(PfemValidation, HydrostaticTank) {
   EXPECT_LT(max_speed, 0.01 * std::sqrt(g * h));
 }
 
-TEST(PfemValidation, DISABLED_StandingWavePeriod) {
+TEST(PfemValidation, StandingWavePeriod) {
   const Scene scene = validation_scene("standing_wave.toml");
   PfemSimulation sim(scene, make_moving_paddle_law(scene));
   validation::GaugeSeries g;
