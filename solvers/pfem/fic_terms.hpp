@@ -6,6 +6,7 @@
 //   (rho M / dt + K) v = rho M v_n / dt + M rho g + Q p_k,
 //   K_ij = mu A grad N_i . grad N_j (the viscous term in its Laplacian form, valid for
 //   div v = 0), (Q p)_i = integral of p div N_i = A pbar grad N_i;
+//   on a contact edge (free surface meeting a wall) the gradient form, contact_edge_terms below;
 //
 // FIC-stabilised continuity (eq. 11; the stabilising term as Kratos codes it, pfem.md):
 //   R_i = M_i (p - p_n)_i / (K_bulk dt) + integral N_i div v
@@ -98,6 +99,28 @@ inline void free_surface_terms(const P1Triangle& e, int k, double tau, const std
     J[3 * a + a] += beta;
     R[a] += beta * p_k[a];
   }
+}
+
+// Contact edge (i, j) of an element, k its third node: a free-surface edge from a fluid node to
+// the wall node where the water meets the wall, the chord over the unresolved wedge of water at
+// a shoreline or a waterline. The divergence form integral of p div N_i has no boundary term,
+// i.e. it takes the edge as traction-free, but the wall node's pressure is that of the water
+// around it (rho g d at a beach node d below still water), so it pushed the fluid node out across
+// the chord with (l / 6) (2 p_i + p_j) (a 1:50 beach at rest: the shoreline node reached 0.3 m/s
+// in 0.5 s and the thin layer tore apart). On a contact edge the momentum takes the gradient
+// form, continuous pressure across the chord:
+//   rhs_a -= integral over the edge of N_a p n = (l / 6) (2 p_a + p_b) n,
+// n the edge's outward normal; hydrostatic water is then at rest up to the shoreline. Only a
+// surface facing up (n_y > 0) has water in the wedge under it: a void under the water at a
+// corner (the paddle's foot) or the underside of a jet leaving a wall keeps the traction-free form.
+inline void contact_edge_terms(const P1Triangle& e, int k, const std::array<Vec2, 3>& x,
+                               const std::array<double, 3>& p_k, std::array<Vec2, 3>& rhs) {
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  const Vec2 n = -e.grad_N[k].normalized();  // grad N_k points from the edge towards node k
+  if (n.y() <= 0) return;
+  const double l = (x[i] - x[j]).norm();
+  rhs[i] -= l * (2.0 * p_k[i] + p_k[j]) / 6.0 * n;
+  rhs[j] -= l * (p_k[i] + 2.0 * p_k[j]) / 6.0 * n;
 }
 
 // Schur-complement block of velocity node k (patch[0] == k, patch its pressure nodes, around
