@@ -80,6 +80,28 @@ TEST(PfemRun, RemeshAreaChangesAddUpToTheirTotal) {
   std::filesystem::remove_all(dir);
 }
 
+// remesh = "on_quality": water at rest keeps its first mesh; a collapsing column is remeshed.
+TEST(PfemRun, OnQualityRemeshesOnlyWhenTheMeshNeedsIt) {
+  Scene still = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) / "tests/validation/pfem/hydrostatic_tank.toml");
+  still.time.end = 0.2;
+  still.pfem.remesh = RemeshPolicy::on_quality;
+  const auto dir = scratch("on_quality_still");
+  ASSERT_EQ(run_pfem(still, dir, 1), 0);
+  auto m = manifest(dir);
+  EXPECT_GT(m["steps"].get<long>(), 10);
+  EXPECT_EQ(m["remeshes"].get<long>(), 1);  // the initial mesh only
+  Scene column = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) / "tests/validation/pfem/dam_break_martin_moyce.toml");
+  column.time.end = 0.1;
+  column.pfem.remesh = RemeshPolicy::on_quality;
+  const auto moving = scratch("on_quality_column");
+  ASSERT_EQ(run_pfem(column, moving, 1), 0);
+  m = manifest(moving);
+  EXPECT_GT(m["remeshes"].get<long>(), 2);
+  EXPECT_LE(m["remeshes"].get<long>(), m["steps"].get<long>() + 1);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(moving);
+}
+
 TEST(PfemRun, AreaDriftGuardEndsTheRunAsUnstable) {
   Scene s = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) / "tests/validation/pfem/dam_break_martin_moyce.toml");
   s.time.end = 0.2;
