@@ -3,11 +3,14 @@
 // (1952) and the check of a simulated front against it (issues 3 and 4: z/a within 10 % for
 // 1 <= T <= 2.6, T = t sqrt(2 g / a)).
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <iterator>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "core/scene/scene.hpp"
 
 namespace tf::validation {
 
@@ -21,6 +24,18 @@ struct FrontPoint {
 // mm_data_2); the points bracketing 1 <= T <= 2.6.
 inline constexpr FrontPoint kMartinMoyce[] = {
     {0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995}, {3.345, 4.134}};
+
+// Martin & Moyce's scaling of a run of the dam-break scene: a = the column's width (its left
+// wall at x = 0), T = t sqrt(2 g / a) from the scene's start, Z = front x / a.
+class MartinMoyceScaling {
+public:
+  explicit MartinMoyceScaling(const Scene& scene)
+      : a_(scene.flume.water_x_max), t0_(scene.time.start), T_per_s_(std::sqrt(2 * scene.fluid.gravity / a_)) {}
+  FrontPoint operator()(double t, double front_x) const { return {(t - t0_) * T_per_s_, front_x / a_}; }
+
+private:
+  double a_, t0_, T_per_s_;
+};
 
 inline double interpolate(const FrontPoint& p, const FrontPoint& q, double T) {
   return p.Z + (T - p.T) / (q.T - p.T) * (q.Z - p.Z);

@@ -86,16 +86,14 @@ TEST(PfemValidation, DISABLED_SolitaryWaveFlatBottom) {
 
 TEST(PfemValidation, DISABLED_DamBreakMartinMoyce) {
   const Scene scene = validation_scene("dam_break_martin_moyce.toml");
-  const double a = scene.flume.water_x_max;  // column width (paddle wall at x = 0)
-  const double T_scale = std::sqrt(2 * scene.fluid.gravity / a);
+  const validation::MartinMoyceScaling scaled(scene);
   PfemSimulation sim(scene, make_moving_paddle_law(scene));
   std::vector<validation::FrontPoint> front;
   double worst_area = 0;
   run(sim, [&](const PfemSimulation& s) {
     const Diagnostics d = s.diagnostics();
-    const double T = (s.time() - scene.time.start) * T_scale;
-    front.push_back({T, d.front_x / a});
-    if (T <= 2.6) worst_area = std::max(worst_area, std::abs(d.fluid_area / s.initial_area() - 1));
+    front.push_back(scaled(s.time(), d.front_x));
+    if (front.back().T <= 2.6) worst_area = std::max(worst_area, std::abs(d.fluid_area / s.initial_area() - 1));
   });
   validation::expect_front_follows_martin_moyce(front);
   std::cout << "largest fluid area change up to T = 2.6: " << worst_area * 100 << " %\n";

@@ -102,13 +102,10 @@ TEST(SphValidation, SolitaryWaveFlatBottom) {
 
 TEST(SphValidation, DISABLED_DamBreakMartinMoyce) {
   const Scene scene = validation_scene("dam_break_martin_moyce.toml");
-  const double a = scene.flume.water_x_max;  // column width (left wall at x = 0)
-  const double T_scale = std::sqrt(2 * scene.fluid.gravity / a);
+  const validation::MartinMoyceScaling scaled(scene);
   SphSimulation sim(scene, make_moving_paddle_law(scene));
   std::vector<validation::FrontPoint> front;
-  run(sim, 0.002, [&](const SphSimulation& s) {
-    front.push_back({(s.time() - scene.time.start) * T_scale, s.diagnostics().front_x / a});
-  });
+  run(sim, 0.002, [&](const SphSimulation& s) { front.push_back(scaled(s.time(), s.diagnostics().front_x)); });
   validation::expect_front_follows_martin_moyce(front);
 }
 
