@@ -84,7 +84,8 @@ SparseMatrix momentum_matrix(const Problem& p) {
   std::array<Vec2, 3> rhs;
   for (std::size_t e = 0; e < p.geo.size(); ++e) {
     const Triangle& t = p.mesh.triangles[e];
-    momentum_terms(p.geo[e], gather(p.nodes.v, t), gather(p.nodes.p, t), p.dt, p.fluid, local[e], rhs);
+    momentum_terms(p.geo[e], {gather(p.nodes.v, t), gather(p.nodes.a, t), p.dt}, gather(p.nodes.p, t), p.fluid, local[e],
+                   rhs);
   }
   SparseMatrix A = p.momentum_pattern.zero_matrix();
   p.momentum_pattern.scatter(local, A);
@@ -108,7 +109,7 @@ SparseMatrix pressure_matrix(const Problem& p) {
   std::vector<Vec2> d;
   for (std::size_t c = 0; c < p.patches.size(); ++c) {
     const auto patch = p.patches[c];
-    schur_block(patch, p.around[static_cast<std::size_t>(patch[0])], p.mesh.triangles, p.geo, p.dt, p.fluid,
+    schur_block(patch, p.around[static_cast<std::size_t>(patch[0])], p.mesh.triangles, p.geo, 0.5 * p.dt, p.fluid,
                 std::span<double>(schur).subspan(p.pressure_pattern.extra_offset(c), patch.size() * patch.size()), d);
   }
   SparseMatrix J = p.pressure_pattern.zero_matrix();

@@ -2,8 +2,14 @@
 // The element terms of the velocity-pressure scheme (Onate, Franci, Carbonell 2014, eqs. 10-11
 // and Appendix A), for one linear triangle with lumped mass M_i = A / 3:
 //
-// momentum, pressure frozen at p_k (eq. 10, updated Lagrangian, backward Euler in time):
-//   (rho M / dt + K) v = rho M v_n / dt + M rho g + Q p_k,
+// momentum, pressure frozen at p_k (eq. 10, updated Lagrangian), in time the theta rule of
+// the velocity, rho M (v - v_n) / dt = theta F(v, p) + (1 - theta) rho M a_n with F the forces
+// and a_n the last step's acceleration (theta = 1/2: the trapezoidal rule, Kratos' K + 2 M / dt,
+// second order and free of numerical damping; theta = 1: backward Euler, which damps a wave of
+// frequency w by about pi w dt / 2 per period):
+//   (rho M / (theta dt) + K) v = rho M v_n / (theta dt) + (1 - theta) / theta rho M a_n
+//                                + M rho g + Q p_k,
+//   and after the step a = ((v - v_n) / dt - (1 - theta) a_n) / theta;
 //   K_ij = mu A grad N_i . grad N_j (the viscous term in its Laplacian form, valid for
 //   div v = 0), (Q p)_i = integral of p div N_i = A pbar grad N_i;
 //   on a contact edge (free surface meeting a wall) the gradient form, contact_edge_terms below;
@@ -18,11 +24,11 @@
 //   2.6 s, the short U15 3.5 % in 15 s);
 //
 // each pressure update is the Newton step J dp = -R with the Jacobian of R through the
-// lumped momentum step, v = v_n + dt M_rho^-1 (f + Q p):
-//   J = M / (K_bulk dt) + tau L + dt D M_rho^-1 D^T (+ the free-surface term's diagonal),
+// lumped momentum step, v = v_n + ... + theta dt M_rho^-1 (f + Q p):
+//   J = M / (K_bulk dt) + tau L + theta dt D M_rho^-1 D^T (+ the free-surface term's diagonal),
 //   L_ij = A grad N_i . grad N_j, D = Q^T, the Schur complement (a two-ring stencil) assembled
-//   per velocity node k: dt / (rho m_k) d_i . d_j, d_i = sum over triangles e holding i and k
-//   of (A_e / 3) grad N_k.
+//   per velocity node k: theta dt / (rho m_k) d_i . d_j, d_i = sum over triangles e holding i
+//   and k of (A_e / 3) grad N_k.
 // The viscous part of the momentum matrix (mu dt / (rho h^2), 1e-5 for water) is left out of
 // J: it only slows the convergence by that much.
 #include <algorithm>
@@ -47,14 +53,27 @@ inline double fic_tau(double h, double speed, double dt, const FluidConstants& f
 
 inline double laplacian(const P1Triangle& e, int i, int j) { return e.area * e.grad_N[i].dot(e.grad_N[j]); }
 
+// The last step's velocity and acceleration of an element's nodes, and the theta rule's step.
+struct MomentumHistory {
+  std::array<Vec2, 3> v_n, a_n;
+  double dt = 0, theta = 0.5;
+};
+
+// The acceleration the theta rule gives a node that moved from v_n to v in dt.
+inline Vec2 theta_rule_acceleration(const Vec2& v, const Vec2& v_n, const Vec2& a_n, double dt, double theta) {
+  return ((v - v_n) / dt - (1.0 - theta) * a_n) / theta;
+}
+
 // Momentum: local matrix and right-hand side (x and y columns).
-inline void momentum_terms(const P1Triangle& e, const std::array<Vec2, 3>& v_n, const std::array<double, 3>& p_k,
-                           double dt, const FluidConstants& f, LocalMatrix& K, std::array<Vec2, 3>& rhs) {
+inline void momentum_terms(const P1Triangle& e, const MomentumHistory& n, const std::array<double, 3>& p_k,
+                           const FluidConstants& f, LocalMatrix& K, std::array<Vec2, 3>& rhs) {
   const double m = e.area / 3.0;
+  const double inertia = f.rho * m / (n.theta * n.dt);
   const double pbar = (p_k[0] + p_k[1] + p_k[2]) / 3.0;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) K[3 * i + j] = f.mu * laplacian(e, i, j) + (i == j ? f.rho * m / dt : 0.0);
-    rhs[i] = f.rho * m / dt * v_n[i] + m * f.rho * f.g + e.area * pbar * e.grad_N[i];
+    for (int j = 0; j < 3; ++j) K[3 * i + j] = f.mu * laplacian(e, i, j) + (i == j ? inertia : 0.0);
+    rhs[i] = inertia * n.v_n[i] + (1.0 / n.theta - 1.0) * f.rho * m * n.a_n[i] + m * f.rho * f.g +
+             e.area * pbar * e.grad_N[i];
   }
 }
 
@@ -124,7 +143,8 @@ inline void contact_edge_terms(const P1Triangle& e, int k, const std::array<Vec2
 }
 
 // Schur-complement block of velocity node k (patch[0] == k, patch its pressure nodes, around
-// the triangles holding k): out (patch.size()^2, row-major) = dt / (rho m_k) d_i . d_j.
+// the triangles holding k): out (patch.size()^2, row-major) = dt / (rho m_k) d_i . d_j, with
+// dt = theta dt of the momentum step.
 inline void schur_block(std::span<const std::int32_t> patch, std::span<const std::int32_t> around,
                         const std::vector<Triangle>& triangles, const std::vector<P1Triangle>& geo, double dt,
                         const FluidConstants& f, std::span<double> out, std::vector<Vec2>& d) {

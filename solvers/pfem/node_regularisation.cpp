@@ -67,7 +67,7 @@ RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, doub
     if (used[e.a] || used[e.b] || remove[e.a] || remove[e.b]) continue;
     used[e.a] = used[e.b] = 1;
     nodes.push(0.5 * (nodes.x[e.a] + nodes.x[e.b]), 0.5 * (nodes.v[e.a] + nodes.v[e.b]),
-               0.5 * (nodes.p[e.a] + nodes.p[e.b]), NodeKind::fluid);
+               0.5 * (nodes.p[e.a] + nodes.p[e.b]), NodeKind::fluid, 0.5 * (nodes.a[e.a] + nodes.a[e.b]));
     ++count.inserted;
   }
   remove.resize(nodes.size(), 0);

@@ -31,9 +31,10 @@ std::size_t NodeSet::fluid_count() const {
   return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), NodeKind::fluid));
 }
 
-void NodeSet::push(Vec2 pos, Vec2 vel, double pressure, NodeKind k) {
+void NodeSet::push(Vec2 pos, Vec2 vel, double pressure, NodeKind k, Vec2 acc) {
   x.push_back(pos);
   v.push_back(vel);
+  a.push_back(acc);
   p.push_back(pressure);
   kind.push_back(k);
   surface.push_back(1);
@@ -46,6 +47,7 @@ void NodeSet::erase_if(const std::vector<std::uint8_t>& remove) {
     if (remove[i]) continue;
     x[w] = x[i];
     v[w] = v[i];
+    a[w] = a[i];
     p[w] = p[i];
     kind[w] = kind[i];
     surface[w] = surface[i];
@@ -54,6 +56,7 @@ void NodeSet::erase_if(const std::vector<std::uint8_t>& remove) {
   }
   x.resize(w);
   v.resize(w);
+  a.resize(w);
   p.resize(w);
   kind.resize(w);
   surface.resize(w);

@@ -13,6 +13,7 @@ enum class NodeKind : std::uint8_t { fluid, bed, paddle, right_wall, obstacle };
 struct NodeSet {
   std::vector<Vec2> x;  // position, m
   std::vector<Vec2> v;  // velocity, m/s
+  std::vector<Vec2> a;  // acceleration of the last step, m/s2 (the trapezoidal rule's a_n)
   std::vector<double> p;  // pressure, Pa
   std::vector<NodeKind> kind;
   std::vector<std::uint8_t> surface;  // fluid node: free-surface or isolated in the last mesh (1 for new nodes)
@@ -21,7 +22,7 @@ struct NodeSet {
   std::size_t size() const { return x.size(); }
   bool is_wall(std::size_t i) const { return kind[i] != NodeKind::fluid; }
   std::size_t fluid_count() const;
-  void push(Vec2 pos, Vec2 vel, double pressure, NodeKind k);
+  void push(Vec2 pos, Vec2 vel, double pressure, NodeKind k, Vec2 acc = Vec2::Zero());
   void erase_if(const std::vector<std::uint8_t>& remove);  // keeps the order of the rest
 };
 

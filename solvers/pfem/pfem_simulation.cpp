@@ -147,7 +147,8 @@ bool PfemSimulation::iterate(double dt) {
   const PfemOptions& o = scene_.pfem;
   const std::size_t n = nodes_.size();
   const std::size_t ne = mesh_.triangles.size();
-  const std::vector<Vec2> x_n = nodes_.x, v_n = nodes_.v;
+  const std::vector<Vec2> x_n = nodes_.x, v_n = nodes_.v, a_n = nodes_.a;
+  const double theta = o.theta;
   const std::vector<double> p_n = nodes_.p;
   place_walls(t_ + dt, nodes_);
   std::vector<std::uint8_t> fixed_v(n), fixed_p(n);
@@ -185,7 +186,8 @@ bool PfemSimulation::iterate(double dt) {
         const auto xe = gather(nodes_.x, t);
         geo[e] = P1Triangle(xe[0], xe[1], xe[2]);
         h_e[e] = mean_edge(xe);
-        momentum_terms(geo[e], gather(v_n, t), gather(nodes_.p, t), dt, fluid_, local[e], rhs_v[e]);
+        momentum_terms(geo[e], {gather(v_n, t), gather(a_n, t), dt, theta}, gather(nodes_.p, t), fluid_, local[e],
+                       rhs_v[e]);
         for (int k = 0; k < 3; ++k)
           if ((surface_edge_mask_[e] & (1u << k)) && wall_[t[(k + 1) % 3]] != wall_[t[(k + 2) % 3]])
             contact_edge_terms(geo[e], k, xe, gather(nodes_.p, t), rhs_v[e]);
@@ -240,7 +242,7 @@ bool PfemSimulation::iterate(double dt) {
         for (std::size_t c = 0; c < patches_.size(); ++c) {
           const auto patch = patches_[c];
           const std::size_t m = patch.size();
-          schur_block(patch, around_[static_cast<std::size_t>(patch[0])], mesh_.triangles, geo, dt, fluid_,
+          schur_block(patch, around_[static_cast<std::size_t>(patch[0])], mesh_.triangles, geo, theta * dt, fluid_,
                       std::span<double>(schur).subspan(pressure_pattern_.extra_offset(c), m * m), d);
         }
       }
@@ -270,6 +272,10 @@ bool PfemSimulation::iterate(double dt) {
     if (!finite) return false;
     if (it >= 2 && std::sqrt(dv2) <= o.velocity_tolerance * std::sqrt(v2) + v_floor &&
         std::sqrt(dp2) <= o.pressure_tolerance * std::sqrt(p2) + p_floor) {
+      for (std::size_t i = 0; i < n; ++i)
+        nodes_.a[i] = wall_[i]              ? Vec2::Zero()
+                      : !mesh_.in_mesh[i] ? fluid_.g
+                                          : theta_rule_acceleration(nodes_.v[i], v_n[i], a_n[i], dt, theta);
       last_iterations_ = it;
       return true;
     }

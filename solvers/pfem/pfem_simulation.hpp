@@ -5,12 +5,14 @@
 //      every step (remesh = "every_step") or when the last mesh no longer fits the nodes
 //      (remesh = "on_quality": mesh_fitness.hpp, or a node that regularisation would remove);
 //   2. dt = min(dt_max, courant h / |v|max, time left);
-//   3. iterate (at least twice, at most max_iterations): momentum for v with p frozen, node
-//      update x = x_n + dt/2 (v_n + v), a Newton step of continuity for p (fic_terms.hpp), until
+//   3. iterate (at least twice, at most max_iterations): momentum for v with p frozen (the
+//      theta rule in time, trapezoidal by default), node update x = x_n + dt/2 (v_n + v), a
+//      Newton step of continuity for p (fic_terms.hpp), until
 //      ||dv|| / ||v|| < velocity_tolerance and ||dp|| / ||p|| < pressure_tolerance (with floors
 //      for water at rest: g dt and rho g h per node); the matrices are factorised at the first
 //      iteration and reused (modified Newton on the residuals); a step that does not converge
-//      is undone and retried with dt / 2, down to dt_floor;
+//      is undone and retried with dt / 2, down to dt_floor; the converged step stores each
+//      node's acceleration for the next (isolated nodes: g);
 //   4. stability guards: NaN, a node out of the flume, the fluid area off its initial value by
 //      more than max_area_drift.
 // Wall nodes carry prescribed velocities (zero, or the paddle's); the free-surface nodes keep

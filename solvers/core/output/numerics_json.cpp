@@ -32,6 +32,7 @@ nlohmann::json to_json(const PfemOptions& o) {
       {"courant", o.courant},
       {"dt_max", o.dt_max},
       {"dt_floor", o.dt_floor},
+      {"theta", o.theta},
       {"remesh", to_string(o.remesh)},
       {"remesh_displacement", o.remesh_displacement},
       {"linear_solver", to_string(o.linear_solver)},

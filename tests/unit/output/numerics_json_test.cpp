@@ -106,12 +106,13 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   o.courant = 0.3;
   o.dt_max = 5e-4;
   o.dt_floor = 1e-8;
+  o.theta = 0.6;
   o.remesh = RemeshPolicy::on_quality;
   o.remesh_displacement = 0.1;
   o.linear_solver = PfemLinearSolver::eigen_cg;
   o.max_area_drift = 0.02;
   const json j = to_json(o);
-  EXPECT_EQ(j.size(), 12u);
+  EXPECT_EQ(j.size(), 13u);
   EXPECT_EQ(j["remesh"], "on_quality");
   EXPECT_EQ(j["linear_solver"], "eigen_cg");
   EXPECT_TRUE(j["max_iterations"].is_number_integer());
@@ -125,6 +126,7 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   EXPECT_EQ(r.courant, o.courant);
   EXPECT_EQ(r.dt_max, o.dt_max);
   EXPECT_EQ(r.dt_floor, o.dt_floor);
+  EXPECT_EQ(r.theta, o.theta);
   EXPECT_EQ(r.remesh, o.remesh);
   EXPECT_EQ(r.remesh_displacement, o.remesh_displacement);
   EXPECT_EQ(r.linear_solver, o.linear_solver);

@@ -19,7 +19,8 @@ TEST(ContactEdge, HydrostaticShorelineIsAtRest) {
   for (int k = 0; k < 3; ++k) p[k] = f.rho * -f.g.y() * (1.0 - x[k].y());
   LocalMatrix K;
   std::array<Vec2, 3> rhs;
-  momentum_terms(e, {Vec2::Zero(), Vec2::Zero(), Vec2::Zero()}, p, 0.01, f, K, rhs);
+  const std::array<Vec2, 3> zero{Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};
+  momentum_terms(e, {zero, zero, 0.01}, p, f, K, rhs);
   const double weight = e.area / 3.0 * f.rho * -f.g.y();
   // Traction-free form: the fluid node is pushed out across its edges to the bed nodes by
   // the integral of N p n, (l / 6) p_bed n on each edge (p = 0 at the fluid node).

@@ -2,14 +2,12 @@
 // tests/validation/pfem in memory with PfemSimulation and checks the acceptance numbers of the
 // issue; the thresholds are the acceptance and are not to be loosened.
 //
-// The solver does not pass two of them yet; they are DISABLED_ (run them with
+// The solver does not pass one of them yet; it is DISABLED_ (run it with
 // --gtest_also_run_disabled_tests) and not registered with CTest until it does:
 // - dam break: the front runs 11-20 % ahead of Martin & Moyce at dx = 0.04 and the fluid area
-//   changes by 3.0 % (limit 1 %);
-// - solitary wave at dx = 0.01: crest speed -0.9 %, height change -5.2 % (5 % asked). It passed
-//   (-1.3 %, -4.0 %) until the contact-edge term (fic_terms.hpp), which stops the shoreline from
-//   tearing apart, changed the paddle's waterline; at dx = 0.0075 it passes (-0.25 %, -4.8 %)
-//   but takes 12.5 minutes, most of its steps cut short at the paddle's foot.
+//   changes by 3.0 % (limit 1 %).
+// The solitary wave at dx = 0.01 passes with the trapezoidal rule in time (theta = 0.5: crest
+// speed -1.1 %, height change -3.4 %); with backward Euler (theta = 1) it lost 5.2 %.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -76,7 +74,7 @@ TEST(PfemValidation, StandingWavePeriod) {
   validation::expect_standing_wave_period(scene, g.t, g.eta);
 }
 
-TEST(PfemValidation, DISABLED_SolitaryWaveFlatBottom) {
+TEST(PfemValidation, SolitaryWaveFlatBottom) {
   const Scene scene = validation_scene("solitary_flat.toml");
   PfemSimulation sim(scene, make_moving_paddle_law(scene));
   validation::GaugeSeries g;
