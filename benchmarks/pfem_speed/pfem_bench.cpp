@@ -102,7 +102,7 @@ SparseMatrix pressure_matrix(const Problem& p) {
   std::array<double, 3> R;
   for (std::size_t e = 0; e < p.geo.size(); ++e) {
     const Triangle& t = p.mesh.triangles[e];
-    continuity_terms(p.geo[e], p.h_e[e], gather(p.nodes.v, t), gather(p.nodes.p, t), gather(p.nodes.p, t), p.dt,
+    continuity_terms(p.geo[e], p.h_e[e], gather(p.nodes.v, t), gather(p.nodes.a, t), gather(p.nodes.p, t), gather(p.nodes.p, t), p.dt,
                      p.fluid, local[e], R);
   }
   std::vector<double> schur(p.pressure_pattern.extra_offset(p.patches.size()));

@@ -14,11 +14,17 @@
 //   div v = 0), (Q p)_i = integral of p div N_i = A pbar grad N_i;
 //   on a contact edge (free surface meeting a wall) the gradient form, contact_edge_terms below;
 //
-// FIC-stabilised continuity (eq. 11; the stabilising term as Kratos codes it, pfem.md):
+// FIC-stabilised continuity (eq. 11, on the momentum residual):
 //   R_i = M_i (p - p_n)_i / (K_bulk dt) + integral N_i div v
-//         + tau integral grad N_i . (grad p - rho g) = 0,
-//   integral N_i div v = (A / 3) div_e v, and the stabilising term vanishes for hydrostatic
-//   still water; tau = h^2 dt / (rho |u| dt h + rho h^2 + 8 mu dt), h the mean edge length;
+//         + tau integral grad N_i . (grad p - rho (g - a_n)) = 0,
+//   integral N_i div v = (A / 3) div_e v, a_n the element's mean acceleration of the last step
+//   (the inertia of the residual, lagged one step so the Jacobian stays as it is); the term
+//   vanishes for still water and for water accelerating under its own pressure gradient;
+//   tau = h^2 dt / (rho |u| dt h + rho h^2 + 8 mu dt), h the mean edge length, about dt / rho
+//   for slow flow. Kratos drops the inertia, tau grad N . (grad p - rho g) (pfem.md), which in
+//   a wave is -tau rho grad N . a, an error of first order in dt that damped the waves: U15 at
+//   dx = 0.2 m lost 51, 32 and 23 % of its height by 40 m at dt = 0.02, 0.01 and 0.005 s, and
+//   7 % with the inertia at 0.01 s (the flat-bottom solitary wave: -3.4 %, then +0.06 %);
 //   on the free surface, the FIC boundary term below instead of p = 0 (p = 0 on the surface
 //   nodes drops their continuity rows, and the standing wave then lost 4.6 % of its area in
 //   2.6 s, the short U15 3.5 % in 15 s);
@@ -80,18 +86,20 @@ inline void momentum_terms(const P1Triangle& e, const MomentumHistory& n, const 
 // Continuity: local element part of J (compressibility and tau L) and local residual R; returns
 // the element's tau.
 inline double continuity_terms(const P1Triangle& e, double h, const std::array<Vec2, 3>& v,
-                               const std::array<double, 3>& p_k, const std::array<double, 3>& p_n, double dt,
-                               const FluidConstants& f, LocalMatrix& J, std::array<double, 3>& R) {
+                               const std::array<Vec2, 3>& a_n, const std::array<double, 3>& p_k,
+                               const std::array<double, 3>& p_n, double dt, const FluidConstants& f, LocalMatrix& J,
+                               std::array<double, 3>& R) {
   const double m = e.area / 3.0;
   double div_v = 0;
-  Vec2 grad_p = Vec2::Zero(), ubar = Vec2::Zero();
+  Vec2 grad_p = Vec2::Zero(), ubar = Vec2::Zero(), abar = Vec2::Zero();
   for (int j = 0; j < 3; ++j) {
     div_v += e.grad_N[j].dot(v[j]);
     grad_p += p_k[j] * e.grad_N[j];
     ubar += v[j] / 3.0;
+    abar += a_n[j] / 3.0;
   }
   const double tau = fic_tau(h, ubar.norm(), dt, f);
-  const Vec2 residual = grad_p - f.rho * f.g;
+  const Vec2 residual = grad_p - f.rho * (f.g - abar);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) J[3 * i + j] = tau * laplacian(e, i, j) + (i == j ? m / (f.bulk * dt) : 0.0);
     R[i] = m * (p_k[i] - p_n[i]) / (f.bulk * dt) + m * div_v + tau * e.area * e.grad_N[i].dot(residual);

@@ -64,12 +64,15 @@ PfemSimulation::~PfemSimulation() = default;
 void PfemSimulation::place_walls(double t, NodeSet& nodes) const {
   const double X = paddle_ ? paddle_->displacement(t) : 0.0;
   const double V = paddle_ ? paddle_->velocity(t) : 0.0;
+  const double A = paddle_ ? paddle_->acceleration(t) : 0.0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (nodes.kind[i] == NodeKind::paddle) {
       nodes.x[i].x() = X;
       nodes.v[i] = Vec2(V, 0);
+      nodes.a[i] = Vec2(A, 0);
     } else if (nodes.is_wall(i)) {
       nodes.v[i] = Vec2::Zero();
+      nodes.a[i] = Vec2::Zero();
     }
   }
 }
@@ -227,7 +230,7 @@ bool PfemSimulation::iterate(double dt) {
 #pragma omp parallel for schedule(static) num_threads(threads_)
       for (std::size_t e = 0; e < ne; ++e) {
         const Triangle& t = mesh_.triangles[e];
-        const double tau = continuity_terms(geo[e], h_e[e], gather(nodes_.v, t), gather(nodes_.p, t),
+        const double tau = continuity_terms(geo[e], h_e[e], gather(nodes_.v, t), gather(a_n, t), gather(nodes_.p, t),
                                             gather(p_n, t), dt, fluid_, local[e], rhs_p[e]);
         for (int k = 0; k < 3; ++k) {
           if (!(surface_edge_mask_[e] & (1u << k))) continue;
@@ -272,10 +275,9 @@ bool PfemSimulation::iterate(double dt) {
     if (!finite) return false;
     if (it >= 2 && std::sqrt(dv2) <= o.velocity_tolerance * std::sqrt(v2) + v_floor &&
         std::sqrt(dp2) <= o.pressure_tolerance * std::sqrt(p2) + p_floor) {
-      for (std::size_t i = 0; i < n; ++i)
-        nodes_.a[i] = wall_[i]              ? Vec2::Zero()
-                      : !mesh_.in_mesh[i] ? fluid_.g
-                                          : theta_rule_acceleration(nodes_.v[i], v_n[i], a_n[i], dt, theta);
+      for (std::size_t i = 0; i < n; ++i)  // wall nodes: their law's, set by place_walls
+        if (!wall_[i])
+          nodes_.a[i] = mesh_.in_mesh[i] ? theta_rule_acceleration(nodes_.v[i], v_n[i], a_n[i], dt, theta) : fluid_.g;
       last_iterations_ = it;
       return true;
     }

@@ -12,7 +12,7 @@
 //      for water at rest: g dt and rho g h per node); the matrices are factorised at the first
 //      iteration and reused (modified Newton on the residuals); a step that does not converge
 //      is undone and retried with dt / 2, down to dt_floor; the converged step stores each
-//      node's acceleration for the next (isolated nodes: g);
+//      node's acceleration for the next (isolated nodes: g; wall nodes: their law's);
 //   4. stability guards: NaN, a node out of the flume, the fluid area off its initial value by
 //      more than max_area_drift.
 // Wall nodes carry prescribed velocities (zero, or the paddle's); the free-surface nodes keep

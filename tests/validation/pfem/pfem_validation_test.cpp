@@ -4,10 +4,11 @@
 //
 // The solver does not pass one of them yet; it is DISABLED_ (run it with
 // --gtest_also_run_disabled_tests) and not registered with CTest until it does:
-// - dam break: the front runs 11-20 % ahead of Martin & Moyce at dx = 0.04 and the fluid area
-//   changes by 3.0 % (limit 1 %).
-// The solitary wave at dx = 0.01 passes with the trapezoidal rule in time (theta = 0.5: crest
-// speed -1.1 %, height change -3.4 %); with backward Euler (theta = 1) it lost 5.2 %.
+// - dam break: the front runs 10-15 % ahead of Martin & Moyce at dx = 0.04 and the fluid area
+//   changes by 2.3 % (limit 1 %).
+// The solitary wave at dx = 0.01 passes: crest speed -1.5 %, height change +0.06 %. With
+// backward Euler in time it lost 5.2 %, with the trapezoidal rule 3.4 % until the FIC term
+// took the inertia (fic_terms.hpp).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
