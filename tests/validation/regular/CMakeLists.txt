@@ -8,10 +8,10 @@ add_dependencies(regular_validation_test twinflume)
 # SPH meets it (2026-12-14, dx = 0.05 m, alpha = 0.01: H at WGA -2.8 %, at WGB -8.3 %, about
 # 3 minutes on one core); with alpha = 0.02 it did not (-8.4 %, -15.5 %). PFEM met it once its
 # free surface kept the continuity rows (commit 1ad62f0: WGA -4.7 %, WGB -8.0 %) and misses by a
-# hair since the contact-edge term (commit 3c29073: -2.2 %, -10.3 %); with the trapezoidal rule
-# (commit d78aa34) its zero up-crossings over 17-28 s read 0.081 m at WGA and 0.077 m at WGB
-# (Biesel 0.0859 m), the test itself not rerun. Its 19,000 nodes take 11 minutes on two
-# threads, too long for the suite: RegularValidation.U15ShortPfem is run by hand.
+# hair since the contact-edge term (commit 3c29073: -2.2 %, -10.3 %); since the FIC term takes
+# the inertia (commit 3566304) it passes with WGA -1.1 % and WGB -1.8 % (phase 0.006 and
+# 0.012 T). Its 19,000 nodes take 11 minutes on two threads (19 minutes beside the CI), too
+# long for the suite: RegularValidation.U15ShortPfem is run by hand.
 add_test(NAME regular_validation.U15ShortSph COMMAND regular_validation_test
          --gtest_filter=RegularValidation.U15ShortSph)
 set_tests_properties(regular_validation.U15ShortSph PROPERTIES LABELS "validation" TIMEOUT 1200
