@@ -187,13 +187,13 @@ bool PfemSimulation::iterate(double dt) {
       for (std::size_t e = 0; e < ne; ++e) {
         const Triangle& t = mesh_.triangles[e];
         const auto xe = gather(nodes_.x, t);
+        const auto pe = gather(nodes_.p, t);
         geo[e] = P1Triangle(xe[0], xe[1], xe[2]);
         h_e[e] = mean_edge(xe);
-        momentum_terms(geo[e], {gather(v_n, t), gather(a_n, t), dt, theta}, gather(nodes_.p, t), fluid_, local[e],
-                       rhs_v[e]);
+        momentum_terms(geo[e], {gather(v_n, t), gather(a_n, t), dt, theta}, pe, fluid_, local[e], rhs_v[e]);
         for (int k = 0; k < 3; ++k)
           if ((surface_edge_mask_[e] & (1u << k)) && wall_[t[(k + 1) % 3]] != wall_[t[(k + 2) % 3]])
-            contact_edge_terms(geo[e], k, xe, gather(nodes_.p, t), rhs_v[e]);
+            contact_edge_terms(geo[e], k, xe, pe, rhs_v[e]);
       }
       mesh_pattern_.scatter(local, A);
       for (std::size_t e = 0; e < ne; ++e)
