@@ -8,7 +8,7 @@
 // - every triangle keeps its orientation and passes the alpha-shape circumradius test at the
 //   nodes' current positions.
 // Node regularisation (a node too close to another or squeezed against a wall) is tested apart
-// (nodes_to_remove in node_regularisation.hpp).
+// (plan_removal in node_regularisation.hpp).
 #include <span>
 #include <vector>
 

@@ -3,12 +3,19 @@
 // nodes' new positions, so the spacing stays near h (the size field: uniform, h = dx) and the
 // node count stays about constant:
 // - removal: of two nodes of an edge closer than remove_interior h (remove_surface h when one
-//   is a free-surface node) one fluid node goes; a fluid node squeezed against a wall edge
+//   is a free-surface node) one fluid node goes: the interior one when the other is on the free
+//   surface; of two free-surface nodes the other takes their mean velocity, pressure and
+//   acceleration and moves to where the surface line keeps its area (neighbours along the
+//   surface P - a - b - N: on the normal to PN through the pair's midpoint, with
+//   area(P, m, N) = area(P, a, b, N); else the midpoint). Removing a surface node outright cuts
+//   off the triangle it tips: U15 at dx 0.2 m lost 3 % of its area so within 48 s, on the beach
+//   and at the paddle; a fluid node squeezed against a wall edge
 //   (its height over the edge below squeeze times the edge) or pushed through it (the triangle
 //   turned over) goes; so does a fluid node that left the water's domain (behind the paddle,
 //   past the right wall, under the bed or inside an obstacle);
 // - insertion: as many nodes as were removed, at the midpoints of the longest edges longer than
 //   insert_length h (no two sharing a node), with the mean velocity and pressure of the edge.
+#include <array>
 #include <functional>
 
 #include "pfem/mesh_boundary.hpp"
@@ -28,11 +35,16 @@ struct RegularisationCount {
   int inserted = 0;
 };
 
+// The removal part alone: remove[i] is 1 for each node that the rules above remove; each merge
+// is a free-surface pair (kept, removed) whose kept node moves to the pair's midpoint.
+struct RemovalPlan {
+  std::vector<std::uint8_t> remove;
+  std::vector<std::array<std::int32_t, 2>> merges;
+};
+
 // outside(x): whether a fluid node at x is out of the water's domain.
-// The removal part alone: 1 for each node that the rules above remove.
-std::vector<std::uint8_t> nodes_to_remove(const NodeSet& nodes, const FluidMesh& mesh, double h,
-                                          const RegularisationRules& rules,
-                                          const std::function<bool(const Vec2&)>& outside);
+RemovalPlan plan_removal(const NodeSet& nodes, const FluidMesh& mesh, double h, const RegularisationRules& rules,
+                         const std::function<bool(const Vec2&)>& outside);
 
 RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, double h,
                                      const RegularisationRules& rules,

@@ -134,7 +134,7 @@ bool PfemSimulation::mesh_needs_rebuild() const {
   const NodeFlags flags{wall_, nodes_.surface, nodes_.wet};
   if (!mesh_still_fit(mesh_.triangles, nodes_.x, x_remeshed_, flags, h_, alpha_, scene_.pfem.remesh_displacement))
     return true;
-  const auto remove = nodes_to_remove(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); });
+  const auto remove = plan_removal(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); }).remove;
   return std::find(remove.begin(), remove.end(), 1) != remove.end();
 }
 
