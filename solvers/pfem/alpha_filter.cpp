@@ -1,6 +1,7 @@
 #include "pfem/alpha_filter.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "pfem/p1_triangle.hpp"
 
@@ -14,6 +15,19 @@ double area_rate(const Triangle& t, std::span<const Vec2> x, std::span<const Vec
   const Vec2 e1 = x[t[1]] - x[t[0]], e2 = x[t[2]] - x[t[0]];
   const Vec2 w1 = v[t[1]] - v[t[0]], w2 = v[t[2]] - v[t[0]];
   return 0.5 * (cross(w1, e2) + cross(e1, w2));
+}
+
+// A triangle of two wall nodes and a free-surface node under both, on a wall edge steeper
+// than 45 degrees: the edge is above the water line (a wet wall node stays wet while it is
+// in the mesh, so without this the water would hang on the paddle above its surface).
+bool dry_steep_wall(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags) {
+  int k = 0;
+  while (flags.wall[t[k]]) ++k;
+  const Vec2& f = x[t[k]];
+  const Vec2& w1 = x[t[(k + 1) % 3]];
+  const Vec2& w2 = x[t[(k + 2) % 3]];
+  const bool steep = std::abs(w1.x() - w2.x()) < std::abs(w1.y() - w2.y());
+  return steep && f.y() < std::min(w1.y(), w2.y());
 }
 
 }  // namespace
@@ -44,6 +58,7 @@ bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const V
     dry += flags.wall[i] && !flags.wet[i];
   }
   if (walls == 3 || (walls == 2 && dry > 0)) return false;
+  if (walls == 2 && surface == 1 && dry_steep_wall(t, x, flags)) return false;
   if (!within_alpha(t, x, flags, h, rules)) return false;
   if (surface == 3) {
     double lo = INFINITY, hi = 0;

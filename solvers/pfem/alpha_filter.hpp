@@ -8,7 +8,10 @@
 //   fluid node unless both wall nodes are wet (wet_walls below): otherwise the wall nodes just
 //   above a free surface would join it by a dry triangle (the water would climb the wall and
 //   the contact node would carry the weight of that triangle without its pressure), and the
-//   front of a flow would add dry triangles over the bed ahead of it;
+//   front of a flow would add dry triangles over the bed ahead of it; and one of two wall
+//   nodes on a wall edge steeper than 45 degrees and a free-surface node below both is
+//   rejected: that edge is above the water line (without it the water of U15 climbed the
+//   paddle by a triangle once a splash had wetted a node there, and stayed on it);
 // - a triangle of free-surface nodes only (previous mesh) whose nodal speeds differ by more than
 //   speed_ratio and whose area is shrinking is rejected: it would bridge two approaching free
 //   surfaces (a jet reaching a pool) before they touch.

@@ -93,5 +93,25 @@ TEST(AlphaFilter, FilterKeepsTheAcceptedSubset) {
   EXPECT_EQ(kept[0], (Triangle{0, 1, 2}));
 }
 
+TEST(AlphaFilter, ASteepWallAboveTheSurfaceStaysDry) {
+  // The paddle's wall nodes one spacing apart (both wet) and a free-surface node at the water
+  // line 1.5 h off the paddle: hanging under the edge it is rejected; at the edge's height or
+  // above it (a surface reaching up the paddle) it is kept, and so is an interior node under it.
+  Case c = triangle({0, 5.0}, {0, 6.0}, {1.5, 4.9});
+  c.wall = {1, 1, 0};
+  c.surface = {0, 0, 1};
+  EXPECT_FALSE(c.keep());
+  c.x[2] = Vec2(1.5, 5.5);
+  EXPECT_TRUE(c.keep());
+  c.x[2] = Vec2(1.5, 4.9);
+  c.surface = {0, 0, 0};
+  EXPECT_TRUE(c.keep());
+  // A level edge (a box's underside) with a surface node under it is not a steep wall.
+  Case box = triangle({0, 1}, {1, 1}, {0.5, 0.3});
+  box.wall = {1, 1, 0};
+  box.surface = {0, 0, 1};
+  EXPECT_TRUE(box.keep());
+}
+
 }  // namespace
 }  // namespace tf::pfem
