@@ -122,6 +122,7 @@ RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, doub
     used[e.a] = used[e.b] = 1;
     nodes.push(0.5 * (nodes.x[e.a] + nodes.x[e.b]), 0.5 * (nodes.v[e.a] + nodes.v[e.b]),
                0.5 * (nodes.p[e.a] + nodes.p[e.b]), NodeKind::fluid, 0.5 * (nodes.a[e.a] + nodes.a[e.b]));
+    nodes.surface.back() = mesh.free_surface[e.a] && mesh.free_surface[e.b];
     ++count.inserted;
   }
   remove.resize(nodes.size(), 0);

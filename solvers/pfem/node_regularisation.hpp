@@ -14,7 +14,11 @@
 //   turned over) goes; so does a fluid node that left the water's domain (behind the paddle,
 //   past the right wall, under the bed or inside an obstacle);
 // - insertion: as many nodes as were removed, at the midpoints of the longest edges longer than
-//   insert_length h (no two sharing a node), with the mean velocity and pressure of the edge.
+//   insert_length h (no two sharing a node), with the mean velocity and pressure of the edge;
+//   the new node is a free-surface node only when both ends of its edge are (flagged as one,
+//   the interior node would take the alpha filter's boundary factor and the stretched
+//   triangles it was inserted into would be cut out: U24 at dx 0.2 m lost 1.3 % of its
+//   area so near the paddle before it stopped on the guard at 33.8 s; now at 39.2 s).
 #include <array>
 #include <functional>
 

@@ -16,7 +16,7 @@ struct NodeSet {
   std::vector<Vec2> a;  // acceleration of the last step, m/s2 (the trapezoidal rule's a_n)
   std::vector<double> p;  // pressure, Pa
   std::vector<NodeKind> kind;
-  std::vector<std::uint8_t> surface;  // fluid node: free-surface or isolated in the last mesh (1 for new nodes)
+  std::vector<std::uint8_t> surface;  // fluid node: free-surface or isolated in the last mesh (push: 1)
   std::vector<std::uint8_t> wet;      // wall node: in the last mesh (initially: under the water)
 
   std::size_t size() const { return x.size(); }

@@ -86,6 +86,16 @@ TEST(PlanRemoval, OfAnInteriorAndASurfaceNodeTheInteriorOneGoes) {
   EXPECT_TRUE(plan.remove[below]);
   EXPECT_FALSE(plan.remove[top]);
   EXPECT_TRUE(plan.merges.empty());
+
+  // One node goes, one comes at the midpoint of a longest edge, inside the water: not a
+  // free-surface node (it would take the alpha filter's boundary factor).
+  NodeSet after = b.nodes;
+  const RegularisationCount count = regularise_nodes(after, b.mesh, 1.0, RegularisationRules{}, nowhere);
+  ASSERT_EQ(count.inserted, 1);
+  const std::size_t added = after.size() - 1;  // inserted nodes follow the kept ones
+  ASSERT_LT(after.x[added].y(), 2.9);  // here: in the stretched interior under the removed node
+  EXPECT_EQ(after.surface[added], 0)
+      << "inserted at (" << after.x[added].x() << ", " << after.x[added].y() << ")";
 }
 
 TEST(PlanRemoval, MergingKeepsTheArea) {
