@@ -30,6 +30,15 @@ bool dry_steep_wall(const Triangle& t, std::span<const Vec2> x, const NodeFlags&
   return steep && f.y() < std::min(w1.y(), w2.y());
 }
 
+// Whether the triangle's three edges are edges of the previous mesh.
+bool of_previous_mesh(const Triangle& t, const NodeFlags& flags) {
+  const auto& old = flags.previous_edges;
+  if (old.empty()) return false;
+  for (int k = 0; k < 3; ++k)
+    if (!std::binary_search(old.begin(), old.end(), edge_key(t[k], t[(k + 1) % 3]))) return false;
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> wet_walls(const std::vector<Triangle>& delaunay, std::span<const std::uint8_t> wall,
@@ -46,7 +55,7 @@ std::vector<std::uint8_t> wet_walls(const std::vector<Triangle>& delaunay, std::
 bool within_alpha(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags, double h, const AlphaRules& rules) {
   const bool interior = std::none_of(t.begin(), t.end(), [&](std::int32_t i) { return flags.wall[i] || flags.surface[i]; });
   const double factor = interior ? rules.interior_factor : rules.boundary_factor;
-  return circumradius(x[t[0]], x[t[1]], x[t[2]]) < rules.alpha * h * factor;
+  return circumradius(x[t[0]], x[t[1]], x[t[2]]) < rules.alpha * h * factor * (of_previous_mesh(t, flags) ? rules.keep_factor : 1.0);
 }
 
 bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const Vec2> v,

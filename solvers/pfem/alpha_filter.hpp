@@ -15,6 +15,10 @@
 // - a triangle of free-surface nodes only (previous mesh) whose nodal speeds differ by more than
 //   speed_ratio and whose area is shrinking is rejected: it would bridge two approaching free
 //   surfaces (a jet reaching a pool) before they touch.
+// A triangle whose three edges were edges of the previous mesh was water a step ago: its limit
+// is keep_factor times larger (hysteresis: a crest or a thinning film stretched a little past
+// the limit stays water, a new triangle must pass the limit itself; U24 at dx 0.2 m lost
+// 1.5 % of its area at the crests along the flat within 38 s without it).
 // The boundary factor keeps the water from bridging to a structure across an air gap: a gap
 // of width d needs R >= d/2, rejected for d > 2 alpha h boundary_factor (2.6 h by default).
 #include <cstdint>
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "pfem/delaunay.hpp"
+#include "pfem/mesh_boundary.hpp"
 
 namespace tf::pfem {
 
@@ -30,12 +35,14 @@ struct AlphaRules {
   double interior_factor = 1.75;
   double boundary_factor = 1.05;
   double speed_ratio = 1.5;
+  double keep_factor = 1.25;
 };
 
 struct NodeFlags {
   std::span<const std::uint8_t> wall;     // 1 for a wall node
   std::span<const std::uint8_t> surface;  // 1 for a free-surface or isolated node (previous mesh)
   std::span<const std::uint8_t> wet;      // 1 for a wall node of the previous mesh
+  std::span<const std::uint64_t> previous_edges = {};  // sorted edge_key()s of the previous mesh
 };
 
 // Wet wall nodes: those of the previous mesh (wet) and those sharing a Delaunay triangle with an
@@ -43,7 +50,7 @@ struct NodeFlags {
 std::vector<std::uint8_t> wet_walls(const std::vector<Triangle>& delaunay, std::span<const std::uint8_t> wall,
                                     std::span<const std::uint8_t> surface, std::span<const std::uint8_t> wet);
 
-// The circumradius test alone: R < alpha h f.
+// The circumradius test alone: R < alpha h f (times keep_factor for a triangle of the previous mesh).
 bool within_alpha(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags, double h, const AlphaRules& rules);
 
 bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const Vec2> v,

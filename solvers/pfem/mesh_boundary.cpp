@@ -42,6 +42,19 @@ FluidMesh build_fluid_mesh(std::vector<Triangle> triangles, std::span<const std:
   return m;
 }
 
+std::vector<std::uint64_t> sorted_edges(const std::vector<Triangle>& triangles, std::span<const std::int32_t> index) {
+  std::vector<std::uint64_t> keys;
+  keys.reserve(3 * triangles.size());
+  for (const Triangle& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t a = index[t[k]], b = index[t[(k + 1) % 3]];
+      if (a >= 0 && b >= 0) keys.push_back(edge_key(a, b));
+    }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
 double mesh_area(const std::vector<Triangle>& triangles, std::span<const Vec2> x) {
   double a = 0;
   for (const Triangle& t : triangles) a += signed_area(x[t[0]], x[t[1]], x[t[2]]);

@@ -4,6 +4,7 @@
 // not a wall node. Free-surface nodes are the fluid nodes of free-surface edges (a wall node
 // where the surface meets the wall keeps its pressure unknown); fluid nodes in no kept
 // triangle are isolated (they fly ballistically until they rejoin).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -23,6 +24,14 @@ struct FluidMesh {
 
   bool isolated(std::size_t i, bool wall) const { return !wall && !in_mesh[i]; }
 };
+
+// An undirected edge as one sortable number.
+inline std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
+  return static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
+}
+
+// The sorted edge keys of the triangles, each node renumbered by index[node] (-1: left out).
+std::vector<std::uint64_t> sorted_edges(const std::vector<Triangle>& triangles, std::span<const std::int32_t> index);
 
 FluidMesh build_fluid_mesh(std::vector<Triangle> triangles, std::span<const std::uint8_t> wall);
 

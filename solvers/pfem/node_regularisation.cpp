@@ -125,6 +125,10 @@ RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, doub
     nodes.surface.back() = mesh.free_surface[e.a] && mesh.free_surface[e.b];
     ++count.inserted;
   }
+  count.new_index.assign(n, -1);
+  std::int32_t next = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!remove[i]) count.new_index[i] = next++;  // erase_if keeps the order of the rest
   remove.resize(nodes.size(), 0);
   if (count.removed > 0) nodes.erase_if(remove);
   return count;

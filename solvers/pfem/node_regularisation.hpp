@@ -37,6 +37,7 @@ struct RegularisationRules {
 struct RegularisationCount {
   int removed = 0;
   int inserted = 0;
+  std::vector<std::int32_t> new_index;  // per node before: its index after, -1 if removed
 };
 
 // The removal part alone: remove[i] is 1 for each node that the rules above remove; each merge

@@ -30,11 +30,6 @@ std::array<T, 3> gather(const std::vector<T>& field, const Triangle& t) {
   return {field[t[0]], field[t[1]], field[t[2]]};
 }
 
-// An undirected edge as one sortable number.
-std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
-  return static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
-}
-
 double mean_edge(const std::array<Vec2, 3>& x) {
   return ((x[1] - x[0]).norm() + (x[2] - x[1]).norm() + (x[0] - x[2]).norm()) / 3.0;
 }
@@ -90,14 +85,18 @@ void PfemSimulation::remesh() {
   Stopwatch watch(cost_.remesh);
   const bool first = mesh_.triangles.empty();
   const double area_old = first ? 0.0 : mesh_area(mesh_.triangles, nodes_.x);
-  if (!first)
-    regularise_nodes(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); });
+  std::vector<std::uint64_t> previous_edges;
+  if (!first) {
+    const RegularisationCount count =
+        regularise_nodes(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); });
+    previous_edges = sorted_edges(mesh_.triangles, count.new_index);
+  }
   const std::size_t n = nodes_.size();
   wall_.resize(n);
   for (std::size_t i = 0; i < n; ++i) wall_[i] = nodes_.is_wall(i);
   const std::vector<Triangle> delaunay = delaunay_triangles(nodes_.x);
   nodes_.wet = wet_walls(delaunay, wall_, nodes_.surface, nodes_.wet);
-  const NodeFlags flags{wall_, nodes_.surface, nodes_.wet};
+  const NodeFlags flags{wall_, nodes_.surface, nodes_.wet, previous_edges};
   mesh_ = build_fluid_mesh(alpha_filter(delaunay, nodes_.x, nodes_.v, flags, h_, alpha_), wall_);
   for (std::size_t i = 0; i < n; ++i) {
     nodes_.surface[i] = !wall_[i] && (mesh_.free_surface[i] || !mesh_.in_mesh[i]);

@@ -2,6 +2,8 @@
 // R < 1.3125, interior ones R < 2.1875).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "pfem/alpha_filter.hpp"
 
 namespace tf::pfem {
@@ -111,6 +113,24 @@ TEST(AlphaFilter, ASteepWallAboveTheSurfaceStaysDry) {
   box.wall = {1, 1, 0};
   box.surface = {0, 0, 1};
   EXPECT_TRUE(box.keep());
+}
+
+TEST(AlphaFilter, ATriangleOfThePreviousMeshGetsTheKeepFactor) {
+  // Boundary triangle, R = 1.4: over the limit 1.3125, under keep_factor times it (1.64).
+  const double R = 1.4;
+  Case c = triangle({-R, 0}, {R, 0}, {0, R});
+  c.surface = {1, 1, 1};
+  EXPECT_FALSE(c.keep());
+  const std::vector<std::uint64_t> two_edges{edge_key(0, 1), edge_key(1, 2)};
+  std::vector<std::uint64_t> all_edges{edge_key(0, 1), edge_key(1, 2), edge_key(0, 2)};
+  std::sort(all_edges.begin(), all_edges.end());
+  const auto keep_with = [&](const std::vector<std::uint64_t>& edges) {
+    return keep_triangle({0, 1, 2}, c.x, c.v, NodeFlags{c.wall, c.surface, c.wet, edges}, 1.0, AlphaRules{});
+  };
+  EXPECT_FALSE(keep_with(two_edges));  // a new triangle over an old edge pair
+  EXPECT_TRUE(keep_with(all_edges));
+  c.x = {{-2.0, 0}, {2.0, 0}, {0, 2.0}};  // R = 2: over the keep limit too
+  EXPECT_FALSE(keep_with(all_edges));
 }
 
 }  // namespace

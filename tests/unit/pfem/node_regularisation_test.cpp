@@ -92,6 +92,10 @@ TEST(PlanRemoval, OfAnInteriorAndASurfaceNodeTheInteriorOneGoes) {
   NodeSet after = b.nodes;
   const RegularisationCount count = regularise_nodes(after, b.mesh, 1.0, RegularisationRules{}, nowhere);
   ASSERT_EQ(count.inserted, 1);
+  ASSERT_EQ(count.new_index.size(), b.nodes.size());
+  EXPECT_EQ(count.new_index[below], -1);
+  for (std::size_t i = 0; i < b.nodes.size(); ++i)  // the kept nodes keep their place and order
+    if (i != below) EXPECT_EQ(after.x[static_cast<std::size_t>(count.new_index[i])], b.nodes.x[i]);
   const std::size_t added = after.size() - 1;  // inserted nodes follow the kept ones
   ASSERT_LT(after.x[added].y(), 2.9);  // here: in the stretched interior under the removed node
   EXPECT_EQ(after.surface[added], 0)
