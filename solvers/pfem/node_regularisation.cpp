@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 
 #include "pfem/p1_triangle.hpp"
 
@@ -21,16 +20,6 @@ std::int32_t other_surface_neighbour(const std::vector<std::vector<std::int32_t>
   return s[0] == j ? s[1] : s[0];
 }
 
-double shoelace(std::initializer_list<Vec2> polygon) {
-  double twice = 0;
-  const Vec2* prev = polygon.end() - 1;
-  for (const Vec2& q : polygon) {
-    twice += prev->x() * q.y() - q.x() * prev->y();
-    prev = &q;
-  }
-  return 0.5 * twice;
-}
-
 // Where the merged node of the surface pair (a, b) goes. When a and b are neighbours along the
 // surface P - a - b - N, the point m on the normal to PN through the pair's midpoint with
 // area(P, m, N) = area(P, a, b, N): the water's area is kept. Otherwise the midpoint.
@@ -43,7 +32,8 @@ Vec2 merged_position(const NodeSet& nodes, const std::vector<std::vector<std::in
   const double length = d.norm();
   if (length <= 0) return mid;
   const Vec2 u(d.y() / length, -d.x() / length);  // area(P, mid + s u, N) = area(P, mid, N) + s |d| / 2
-  const double s = 2.0 * (shoelace({P, nodes.x[a], nodes.x[b], N}) - shoelace({P, mid, N})) / length;
+  const double before = signed_area(P, nodes.x[a], nodes.x[b]) + signed_area(P, nodes.x[b], N);
+  const double s = 2.0 * (before - signed_area(P, mid, N)) / length;
   return mid + s * u;
 }
 

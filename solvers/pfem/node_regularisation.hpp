@@ -41,7 +41,8 @@ struct RegularisationCount {
 };
 
 // The removal part alone: remove[i] is 1 for each node that the rules above remove; each merge
-// is a free-surface pair (kept, removed) whose kept node moves to the pair's midpoint.
+// is a free-surface pair (kept, removed) whose kept node regularise_nodes moves to the point
+// that keeps the area.
 struct RemovalPlan {
   std::vector<std::uint8_t> remove;
   std::vector<std::array<std::int32_t, 2>> merges;
