@@ -6,24 +6,26 @@
 namespace tf::pfem {
 namespace {
 
-int slot_of(const std::vector<int>& outer, const std::vector<int>& inner, int row, int col) {
-  const auto first = inner.begin() + outer[col], last = inner.begin() + outer[col + 1];
-  return static_cast<int>(std::lower_bound(first, last, row) - inner.begin());
+// For every node: the indices of the cliques holding it, of count cliques whose nodes are
+// nodes_of(c).
+template <class NodesOf>
+Cliques holders(std::size_t n, std::size_t count, const NodesOf& nodes_of) {
+  Cliques h;
+  h.start.assign(n + 1, 0);
+  for (std::size_t c = 0; c < count; ++c)
+    for (const auto i : nodes_of(c)) ++h.start[i + 1];
+  for (std::size_t i = 0; i < n; ++i) h.start[i + 1] += h.start[i];
+  h.nodes.resize(h.start[n]);
+  std::vector<int> fill(h.start.begin(), h.start.end() - 1);
+  for (std::size_t c = 0; c < count; ++c)
+    for (const auto i : nodes_of(c)) h.nodes[fill[i]++] = static_cast<std::int32_t>(c);
+  return h;
 }
 
 }  // namespace
 
 Cliques node_triangles(const std::vector<Triangle>& triangles, std::size_t n) {
-  Cliques c;
-  c.start.assign(n + 1, 0);
-  for (const Triangle& t : triangles)
-    for (const auto i : t) ++c.start[i + 1];
-  for (std::size_t i = 0; i < n; ++i) c.start[i + 1] += c.start[i];
-  c.nodes.resize(c.start[n]);
-  std::vector<int> fill(c.start.begin(), c.start.end() - 1);
-  for (std::size_t e = 0; e < triangles.size(); ++e)
-    for (const auto i : triangles[e]) c.nodes[fill[i]++] = static_cast<std::int32_t>(e);
-  return c;
+  return holders(n, triangles.size(), [&](std::size_t e) { return std::span<const std::int32_t>(triangles[e]); });
 }
 
 Cliques node_patches(const std::vector<Triangle>& triangles, std::size_t n, const std::vector<std::uint8_t>& include) {
@@ -43,41 +45,48 @@ Cliques node_patches(const std::vector<Triangle>& triangles, std::size_t n, cons
 
 SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, std::size_t nodes, const Cliques& extra)
     : n_(nodes) {
-  // Counting sort of the (row, column) pairs by column, then sorted unique rows per column.
-  std::vector<int> start(n_ + 1, 0);
-  for (std::size_t j = 0; j < n_; ++j) ++start[j + 1];  // diagonal
-  for (const Triangle& t : triangles)
-    for (int a = 0; a < 3; ++a) start[t[a] + 1] += 2;
-  for (std::size_t c = 0; c < extra.size(); ++c)
-    for (const auto j : extra[c]) start[j + 1] += static_cast<int>(extra[c].size());
-  for (std::size_t j = 0; j < n_; ++j) start[j + 1] += start[j];
-  std::vector<int> rows(start[n_]);
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (std::size_t j = 0; j < n_; ++j) rows[fill[j]++] = static_cast<int>(j);
-  for (const Triangle& t : triangles)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 1; b < 3; ++b) rows[fill[t[a]]++] = t[(a + b) % 3];
-  for (std::size_t c = 0; c < extra.size(); ++c)
-    for (const auto j : extra[c])
-      for (const auto i : extra[c]) rows[fill[j]++] = i;
+  // Column j: its diagonal and the nodes of every clique holding j, each once (marked by
+  // seen[i] == j), sorted; then each clique's entries (i, j) take their slots from the
+  // positions of the rows i in that column.
+  const Cliques in_triangles = node_triangles(triangles, n_);
+  const Cliques in_extra = holders(n_, extra.size(), [&](std::size_t c) { return extra[c]; });
+  slots_.resize(triangles.size());
+  extra_offset_.assign(extra.size() + 1, 0);
+  for (std::size_t c = 0; c < extra.size(); ++c) extra_offset_[c + 1] = extra_offset_[c] + extra[c].size() * extra[c].size();
+  extra_slots_.resize(extra_offset_.back());
+  std::vector<std::size_t> seen(n_, n_);
+  std::vector<int> position(n_);
+  std::vector<int> column;
   outer_.assign(n_ + 1, 0);
   inner_.clear();
   for (std::size_t j = 0; j < n_; ++j) {
-    auto first = rows.begin() + start[j], last = rows.begin() + start[j + 1];
-    std::sort(first, last);
-    inner_.insert(inner_.end(), first, std::unique(first, last));
+    column.clear();
+    const auto add = [&](std::int32_t i) {
+      if (seen[i] != j) {
+        seen[i] = j;
+        column.push_back(i);
+      }
+    };
+    add(static_cast<std::int32_t>(j));
+    for (const auto e : in_triangles[j])
+      for (const auto i : triangles[e]) add(i);
+    for (const auto c : in_extra[j])
+      for (const auto i : extra[c]) add(i);
+    std::sort(column.begin(), column.end());
+    for (std::size_t k = 0; k < column.size(); ++k) position[column[k]] = static_cast<int>(inner_.size() + k);
+    inner_.insert(inner_.end(), column.begin(), column.end());
     outer_[j + 1] = static_cast<int>(inner_.size());
-  }
-  slots_.resize(triangles.size());
-  for (std::size_t e = 0; e < triangles.size(); ++e)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) slots_[e][3 * a + b] = slot_of(outer_, inner_, triangles[e][a], triangles[e][b]);
-  extra_offset_.assign(extra.size() + 1, 0);
-  for (std::size_t c = 0; c < extra.size(); ++c) {
-    const auto m = extra[c].size();
-    extra_offset_[c + 1] = extra_offset_[c] + m * m;
-    for (const auto i : extra[c])
-      for (const auto j : extra[c]) extra_slots_.push_back(slot_of(outer_, inner_, i, j));
+    for (const auto e : in_triangles[j]) {
+      const Triangle& t = triangles[e];
+      const int b = static_cast<int>(std::find(t.begin(), t.end(), static_cast<std::int32_t>(j)) - t.begin());
+      for (int a = 0; a < 3; ++a) slots_[e][3 * a + b] = position[t[a]];
+    }
+    for (const auto c : in_extra[j]) {
+      const auto nodes_c = extra[c];
+      const auto m = nodes_c.size();
+      const auto q = static_cast<std::size_t>(std::find(nodes_c.begin(), nodes_c.end(), static_cast<std::int32_t>(j)) - nodes_c.begin());
+      for (std::size_t p = 0; p < m; ++p) extra_slots_[extra_offset_[c] + p * m + q] = position[nodes_c[p]];
+    }
   }
 }
 
