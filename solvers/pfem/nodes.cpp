@@ -4,14 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/scene/segment_distance.hpp"
+
 namespace tf::pfem {
 namespace {
-
-double distance_to_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (a + t * ab - p).norm();
-}
 
 // Points at spacing <= dx from a to b; `first` and `last` say whether the ends are included.
 void add_segment(NodeSet& n, Vec2 a, Vec2 b, double dx, NodeKind k, bool first, bool last) {
@@ -85,7 +81,7 @@ bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
 double distance_to_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   double d = INFINITY;
   for (std::size_t i = 0; i < poly.size(); ++i)
-    d = std::min(d, distance_to_segment(poly[i], poly[(i + 1) % poly.size()], p));
+    d = std::min(d, segment_distance(p, poly[i], poly[(i + 1) % poly.size()]));
   return d;
 }
 

@@ -7,15 +7,10 @@
 #include <vector>
 
 #include "core/scene/scene.hpp"
+#include "core/scene/segment_distance.hpp"
 
 namespace tf::sph {
 namespace {
-
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + s * ab)).norm();
-}
 
 // Distance to the bed polyline, extended horizontally past both ends.
 double bed_distance(const Flume& f, const Vec2& p, double extension) {

@@ -7,16 +7,11 @@
 
 #include "core/scene/format_number.hpp"
 #include "core/scene/input_error.hpp"
+#include "core/scene/segment_distance.hpp"
 #include "core/scene/toml_table.hpp"
 
 namespace tf {
 namespace {
-
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + s * ab)).norm();
-}
 
 double bed_distance(const Flume& flume, const Vec2& p) {
   double d = INFINITY;
