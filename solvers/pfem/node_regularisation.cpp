@@ -104,16 +104,28 @@ RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, doub
     }
   RegularisationCount count;
   count.removed = static_cast<int>(std::count(remove.begin(), remove.end(), 1));
-  std::sort(long_edges.begin(), long_edges.end(), [](const LongEdge& l, const LongEdge& r) { return l.length > r.length; });
+  const auto longest_first = [](const LongEdge& l, const LongEdge& r) { return l.length > r.length; };
+  std::sort(long_edges.begin(), long_edges.end(), longest_first);
   std::vector<std::uint8_t> used(n, 0);
-  for (const LongEdge& e : long_edges) {
-    if (count.inserted >= count.removed) break;
-    if (used[e.a] || used[e.b] || remove[e.a] || remove[e.b]) continue;
+  const auto split = [&](const LongEdge& e) {
     used[e.a] = used[e.b] = 1;
     nodes.push(0.5 * (nodes.x[e.a] + nodes.x[e.b]), 0.5 * (nodes.v[e.a] + nodes.v[e.b]),
                0.5 * (nodes.p[e.a] + nodes.p[e.b]), NodeKind::fluid, 0.5 * (nodes.a[e.a] + nodes.a[e.b]));
     nodes.surface.back() = mesh.free_surface[e.a] && mesh.free_surface[e.b];
     ++count.inserted;
+  };
+  const auto free = [&](const LongEdge& e) { return !used[e.a] && !used[e.b] && !remove[e.a] && !remove[e.b]; };
+  std::vector<LongEdge> long_surface_edges;
+  for (const Edge& e : mesh.free_surface_edges) {
+    const double len = (nodes.x[e[0]] - nodes.x[e[1]]).norm();
+    if (fluid(e[0]) && fluid(e[1]) && len > rules.insert_length * h) long_surface_edges.push_back({len, e[0], e[1]});
+  }
+  std::sort(long_surface_edges.begin(), long_surface_edges.end(), longest_first);
+  for (const LongEdge& e : long_surface_edges)
+    if (free(e)) split(e);
+  for (const LongEdge& e : long_edges) {
+    if (count.inserted >= count.removed) break;
+    if (free(e)) split(e);
   }
   count.new_index.assign(n, -1);
   std::int32_t next = 0;

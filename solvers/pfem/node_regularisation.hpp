@@ -13,8 +13,14 @@
 //   (its height over the edge below squeeze times the edge) or pushed through it (the triangle
 //   turned over) goes; so does a fluid node that left the water's domain (behind the paddle,
 //   past the right wall, under the bed or inside an obstacle);
-// - insertion: as many nodes as were removed, at the midpoints of the longest edges longer than
-//   insert_length h (no two sharing a node), with the mean velocity and pressure of the edge;
+// - insertion: at the midpoint of every free-surface edge longer than insert_length h, and
+//   of as many more of the longest edges longer than that as the removed nodes outnumber
+//   those (no two sharing a node), with the mean velocity, pressure and acceleration of the
+//   edge. A surface edge is split whatever was removed: under a surface edge 2.4 h long the
+//   alpha filter cut the triangle to the node below, which became a surface node 0.5 h under
+//   its neighbours; its pressure fell to the surface's and the water below jetted it up at
+//   0.5 m/s (U15 at dx 0.2 m, t = 47.03 s, 1.7 m from the paddle), sending short waves down
+//   the flume;
 //   the new node is a free-surface node only when both ends of its edge are (flagged as one,
 //   the interior node would take the alpha filter's boundary factor and the stretched
 //   triangles it was inserted into would be cut out: U24 at dx 0.2 m lost 1.3 % of its

@@ -1,6 +1,7 @@
 // Node removal keeps the water's outline (solvers/pfem/node_regularisation.hpp): of a close pair
 // the interior node goes before a free-surface one, and two close free-surface nodes merge at
-// a point that keeps the area instead of one being cut off with the triangle it tips.
+// a point that keeps the area instead of one being cut off with the triangle it tips; a free-
+// surface edge longer than insert_length h is split whatever was removed.
 #include <gtest/gtest.h>
 
 #include "pfem/alpha_filter.hpp"
@@ -118,6 +119,43 @@ TEST(PlanRemoval, MergingKeepsTheArea) {
   regularise_nodes(after, b.mesh, 1.0, RegularisationRules{}, nowhere);
   const double area = mesh_area(mesh_of(after).triangles, after.x);
   EXPECT_NEAR(area, before, 1e-3) << "before " << before << " m2, after " << area << " m2";
+}
+
+TEST(InsertNodes, ALongSurfaceEdgeIsSplitThoughNothingWasRemoved) {
+  // The surface node at x = 3 gone: the surface edge from x = 2 to 4 is 2 h long. No pair is
+  // close, so nothing is removed; the edge is split all the same, on the surface line.
+  Block b = block();
+  const std::size_t gap = at(b.nodes, 3.03, 3);
+  std::vector<std::uint8_t> drop(b.nodes.size(), 0);
+  drop[gap] = 1;
+  b.nodes.erase_if(drop);
+  b.mesh = mesh_of(b.nodes);
+  const std::size_t left = at(b.nodes, 2.03, 3), right = at(b.nodes, 4.03, 3);
+  ASSERT_TRUE(b.mesh.free_surface[left] && b.mesh.free_surface[right]);
+  NodeSet after = b.nodes;
+  const RegularisationCount count = regularise_nodes(after, b.mesh, 1.0, RegularisationRules{}, nowhere);
+  EXPECT_EQ(count.removed, 0);
+  ASSERT_EQ(count.inserted, 1);
+  const std::size_t added = after.size() - 1;
+  EXPECT_NEAR(after.x[added].x(), 3.03, 1e-12);
+  EXPECT_NEAR(after.x[added].y(), 3.0, 1e-12);
+  EXPECT_EQ(after.surface[added], 1);
+  EXPECT_NEAR(mesh_area(mesh_of(after).triangles, after.x), mesh_area(b.mesh.triangles, b.nodes.x), 1e-12);
+}
+
+TEST(InsertNodes, AnInteriorLongEdgeWaitsForARemoval) {
+  // The interior node at (3, 2) gone: its neighbours' edges across the hole are long, but with
+  // nothing removed the node count stays as it is.
+  Block b = block();
+  std::vector<std::uint8_t> drop(b.nodes.size(), 0);
+  drop[at(b.nodes, 3.02, 2)] = 1;
+  b.nodes.erase_if(drop);
+  b.mesh = mesh_of(b.nodes);
+  NodeSet after = b.nodes;
+  const RegularisationCount count = regularise_nodes(after, b.mesh, 1.0, RegularisationRules{}, nowhere);
+  EXPECT_EQ(count.removed, 0);
+  EXPECT_EQ(count.inserted, 0);
+  EXPECT_EQ(after.size(), b.nodes.size());
 }
 
 }  // namespace
