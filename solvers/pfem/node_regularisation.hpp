@@ -1,7 +1,8 @@
 #pragma once
 // Node removal and insertion after a step (pfem.md, "Remeshing"), on the mesh of the step at the
 // nodes' new positions, so the spacing stays near h (the size field: uniform, h = dx) and the
-// node count stays about constant:
+// node count stays about constant (it grows only where the free surface stretches: U15 at
+// dx 0.2 m from 2440 to 2498 nodes over 51 s, along the whole flume):
 // - removal: of two nodes of an edge closer than remove_interior h (remove_surface h when one
 //   is a free-surface node) one fluid node goes: the interior one when the other is on the free
 //   surface; of two free-surface nodes the other takes their mean velocity, pressure and
