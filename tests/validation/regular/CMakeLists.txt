@@ -5,8 +5,9 @@ target_link_libraries(regular_validation_test PRIVATE tf_runner GTest::gtest_mai
 target_compile_definitions(regular_validation_test PRIVATE TWINFLUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            TWINFLUME_EXE="$<TARGET_FILE:twinflume>")
 add_dependencies(regular_validation_test twinflume)
-# SPH meets it (2026-12-14, dx = 0.05 m, alpha = 0.01: H at WGA -2.8 %, at WGB -8.3 %, about
-# 3 minutes on one core); with alpha = 0.02 it did not (-8.4 %, -15.5 %). PFEM met it once its
+# SPH meets it (dx = 0.05 m, alpha = 0.005 as the benchmark: H at WGA +0.2 %, at WGB -4.3 %,
+# 4.5 minutes on two cores, 2026-12-15; alpha = 0.01: -2.8 %, -8.3 %); with alpha = 0.02 it did
+# not (-8.4 %, -15.5 %). PFEM met it once its
 # free surface kept the continuity rows (commit 1ad62f0: WGA -4.7 %, WGB -8.0 %) and misses by a
 # hair since the contact-edge term (commit 3c29073: -2.2 %, -10.3 %); since the FIC term takes
 # the inertia (commit 3566304) it passes, with WGA -1.1 % and WGB -1.8 % then and -2.7 % and
