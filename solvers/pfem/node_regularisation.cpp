@@ -114,7 +114,7 @@ RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, doub
     nodes.surface.back() = mesh.free_surface[e.a] && mesh.free_surface[e.b];
     ++count.inserted;
   };
-  const auto free = [&](const LongEdge& e) { return !used[e.a] && !used[e.b] && !remove[e.a] && !remove[e.b]; };
+  const auto available = [&](const LongEdge& e) { return !used[e.a] && !used[e.b] && !remove[e.a] && !remove[e.b]; };
   std::vector<LongEdge> long_surface_edges;
   for (const Edge& e : mesh.free_surface_edges) {
     const double len = (nodes.x[e[0]] - nodes.x[e[1]]).norm();
@@ -122,10 +122,10 @@ RegularisationCount regularise_nodes(NodeSet& nodes, const FluidMesh& mesh, doub
   }
   std::sort(long_surface_edges.begin(), long_surface_edges.end(), longest_first);
   for (const LongEdge& e : long_surface_edges)
-    if (free(e)) split(e);
+    if (available(e)) split(e);
   for (const LongEdge& e : long_edges) {
     if (count.inserted >= count.removed) break;
-    if (free(e)) split(e);
+    if (available(e)) split(e);
   }
   count.new_index.assign(n, -1);
   std::int32_t next = 0;

@@ -68,6 +68,25 @@ TEST(AlphaFilter, RejectsTwoWallNodesOfWhichOneIsDry) {
   EXPECT_TRUE(c.keep());
 }
 
+TEST(AlphaFilter, TwoSurfaceNodesDoNotReachADryWallNode) {
+  // Surface nodes (0.2, 0) and (1, 0), the paddle's dry node (0, 1) above and beside them:
+  // rejected (the water would climb to it); once the wall node is wet, or with an interior
+  // node, kept; a dry node above and between them (a box's bottom) may join them.
+  Case c = triangle({0.2, 0}, {1, 0}, {0, 1});
+  c.wall = {0, 0, 1};
+  c.surface = {1, 1, 0};
+  c.wet = {0, 0, 0};
+  EXPECT_FALSE(c.keep());
+  c.wet = {0, 0, 1};
+  EXPECT_TRUE(c.keep());
+  c.wet = {0, 0, 0};
+  c.surface = {0, 1, 0};
+  EXPECT_TRUE(c.keep());
+  c.surface = {1, 1, 0};
+  c.x = {{0, 0}, {1, 0}, {0.5, 0.8}};
+  EXPECT_TRUE(c.keep());
+}
+
 TEST(AlphaFilter, RejectsFreeSurfaceTrianglesOfApproachingSurfaces) {
   // Two free-surface nodes at rest, a third falling onto them: speeds differ, area shrinks.
   Case c = triangle({0, 0}, {1, 0}, {0.5, 0.8});
