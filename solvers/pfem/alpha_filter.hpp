@@ -13,9 +13,10 @@
 //   rejected: that edge is above the water line (without it the water of U15 climbed the
 //   paddle by a triangle once a splash had wetted a node there, and stayed on it); so is one
 //   of two free-surface nodes and a dry wall node above and beside both: the surface would
-//   climb the paddle or an end wall (focused_impact at dx 0.1 m gained 4.9 % of its area in 17.6 s that
-//   way once long surface edges were split, and stopped on the guard; the dam break's area
-//   change fell from 1.19 % to 0.41 %);
+//   climb the paddle or an end wall (focused_impact at dx 0.1 m gained 4.9 % of its area in
+//   17.6 s that way once long surface edges were split, and stopped on the guard; with the
+//   rule it runs its 20 s, +1.27 %). A dry wall node above and between them (a box's bottom)
+//   may join them: water within a spacing of the box touches it (air_gap_test);
 // - a triangle of free-surface nodes only (previous mesh) whose nodal speeds differ by more than
 //   speed_ratio and whose area is shrinking is rejected: it would bridge two approaching free
 //   surfaces (a jet reaching a pool) before they touch.
