@@ -68,9 +68,9 @@ std::unique_ptr<Problem> make_problem(double n) {
   std::vector<std::uint8_t> free_velocity(p->nodes.size());
   for (std::size_t i = 0; i < p->nodes.size(); ++i) free_velocity[i] = !p->wall[i] && p->mesh.in_mesh[i];
   p->around = node_triangles(p->mesh.triangles, p->nodes.size());
-  p->patches = node_patches(p->mesh.triangles, p->nodes.size(), free_velocity);
-  p->momentum_pattern = SparsePattern(p->mesh.triangles, p->nodes.size());
-  p->pressure_pattern = SparsePattern(p->mesh.triangles, p->nodes.size(), p->patches);
+  p->patches = node_patches(p->mesh.triangles, p->around, free_velocity);
+  p->momentum_pattern = SparsePattern(p->mesh.triangles, p->around);
+  p->pressure_pattern = SparsePattern(p->mesh.triangles, p->around, p->patches);
   return p;
 }
 

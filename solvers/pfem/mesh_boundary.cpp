@@ -11,27 +11,36 @@ FluidMesh build_fluid_mesh(std::vector<Triangle> triangles, std::span<const std:
   FluidMesh m;
   m.in_mesh.assign(n, 0);
   m.free_surface.assign(n, 0);
-  // Edges grouped by their lower node (counting sort), then counted within each group.
+  m.surface_edge_mask.assign(triangles.size(), 0);
+  // Edges grouped by their lower node (counting sort), each with its triangle and the local
+  // node opposite it (4 e + k), then counted within each group.
+  struct HalfEdge {
+    std::int32_t upper, owner;
+    bool operator<(const HalfEdge& o) const { return upper < o.upper; }
+  };
   std::vector<std::int32_t> start(n + 1, 0);
   for (const Triangle& t : triangles)
     for (int e = 0; e < 3; ++e) ++start[std::min(t[e], t[(e + 1) % 3]) + 1];
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<std::int32_t> other(start[n]);
+  std::vector<HalfEdge> other(start[n]);
   std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-  for (const Triangle& t : triangles)
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const Triangle& t = triangles[f];
     for (int e = 0; e < 3; ++e) {
       const std::int32_t a = t[e], b = t[(e + 1) % 3];
-      other[fill[std::min(a, b)]++] = std::max(a, b);
+      other[fill[std::min(a, b)]++] = {std::max(a, b), static_cast<std::int32_t>(4 * f + (e + 2) % 3)};
       m.in_mesh[a] = 1;
     }
+  }
   for (std::size_t a = 0; a < n; ++a) {
     auto first = other.begin() + start[a], last = other.begin() + start[a + 1];
     std::sort(first, last);
     for (auto it = first; it != last;) {
-      auto next = std::find_if(it, last, [&](std::int32_t b) { return b != *it; });
-      const std::int32_t b = *it;
+      auto next = std::find_if(it, last, [&](const HalfEdge& h) { return h.upper != it->upper; });
+      const std::int32_t b = it->upper;
       if (next - it == 1 && !(wall[a] && wall[b])) {
         m.free_surface_edges.push_back({static_cast<std::int32_t>(a), b});
+        m.surface_edge_mask[it->owner / 4] |= static_cast<std::uint8_t>(1u << (it->owner % 4));
         if (!wall[a]) m.free_surface[a] = 1;
         if (!wall[b]) m.free_surface[b] = 1;
       }

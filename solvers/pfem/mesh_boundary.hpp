@@ -21,6 +21,8 @@ struct FluidMesh {
   std::vector<std::uint8_t> in_mesh;       // per node: in some kept triangle
   std::vector<std::uint8_t> free_surface;  // per node: fluid node on a free-surface edge
   std::vector<Edge> free_surface_edges;
+  std::vector<std::uint8_t> surface_edge_mask;  // per triangle, bit k: its edge opposite its
+                                                // node k is a free-surface edge
 
   bool isolated(std::size_t i, bool wall) const { return !wall && !in_mesh[i]; }
 };

@@ -104,22 +104,10 @@ void PfemSimulation::remesh() {
   }
   std::vector<std::uint8_t> free_velocity(n);
   for (std::size_t i = 0; i < n; ++i) free_velocity[i] = !wall_[i] && mesh_.in_mesh[i];
-  std::vector<std::uint64_t> surface_edges;
-  for (const Edge& e : mesh_.free_surface_edges) surface_edges.push_back(edge_key(e[0], e[1]));
-  std::sort(surface_edges.begin(), surface_edges.end());
-  surface_edge_mask_.assign(mesh_.triangles.size(), 0);
-  for (std::size_t e = 0; e < mesh_.triangles.size(); ++e) {
-    const Triangle& t = mesh_.triangles[e];
-    for (int k = 0; k < 3; ++k) {
-      const std::uint64_t key = edge_key(t[(k + 1) % 3], t[(k + 2) % 3]);
-      if (std::binary_search(surface_edges.begin(), surface_edges.end(), key))
-        surface_edge_mask_[e] |= static_cast<std::uint8_t>(1u << k);
-    }
-  }
   around_ = node_triangles(mesh_.triangles, n);
-  patches_ = node_patches(mesh_.triangles, n, free_velocity);
-  mesh_pattern_ = SparsePattern(mesh_.triangles, n);
-  pressure_pattern_ = SparsePattern(mesh_.triangles, n, patches_);
+  patches_ = node_patches(mesh_.triangles, around_, free_velocity);
+  mesh_pattern_ = SparsePattern(mesh_.triangles, around_);
+  pressure_pattern_ = SparsePattern(mesh_.triangles, around_, patches_);
   momentum_solver_->analyze(mesh_pattern_.zero_matrix());
   pressure_solver_->analyze(pressure_pattern_.zero_matrix());
   remesh_area_change_ = first ? 0.0 : mesh_area(mesh_.triangles, nodes_.x) - area_old;
@@ -154,32 +142,31 @@ bool PfemSimulation::iterate(double dt) {
   const std::vector<double> p_n = nodes_.p;
   place_walls(t_ + dt, nodes_);
   std::vector<std::uint8_t> fixed_v(n), fixed_p(n);
-  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 2);
   for (std::size_t i = 0; i < n; ++i) {
     fixed_v[i] = wall_[i] || !mesh_.in_mesh[i];
     fixed_p[i] = !mesh_.in_mesh[i];
     const Vec2 vi = wall_[i] ? nodes_.v[i] : Vec2(v_n[i] + dt * fluid_.g);  // isolated: ballistic
-    V.row(static_cast<Eigen::Index>(i)) << vi.x(), vi.y();
     if (fixed_v[i]) nodes_.v[i] = vi;
     if (fixed_p[i]) nodes_.p[i] = 0;
   }
-  const Eigen::MatrixXd P0 = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 1);
   std::vector<P1Triangle> geo(ne);
   std::vector<double> h_e(ne);
   std::vector<LocalMatrix> local(ne);
   std::vector<std::array<Vec2, 3>> rhs_v(ne);
   std::vector<std::array<double, 3>> rhs_p(ne);
-  std::vector<double> schur(pressure_pattern_.extra_offset(patches_.size()));
-  Eigen::MatrixXd X(static_cast<Eigen::Index>(n), 2), Vk(static_cast<Eigen::Index>(n), 2), dP = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 1);
+  Eigen::MatrixXd dV(static_cast<Eigen::Index>(n), 2), dP(static_cast<Eigen::Index>(n), 1);
   // Floors of ||v|| and ||p|| for water at rest: the step's gravity kick g dt and the
   // hydrostatic pressure of one spacing, per node.
   const double root_n = std::sqrt(static_cast<double>(n));
   const double v_floor = o.velocity_tolerance * root_n * scene_.fluid.gravity * dt;
   const double p_floor = o.pressure_tolerance * root_n * fluid_.rho * scene_.fluid.gravity * h_;
+  // Modified Newton on the residuals: the matrices are assembled and factorised at the first
+  // iteration only; every iteration solves for the correction of its current residuals (zero
+  // at the fixed unknowns), so the fixed point is the same.
   for (int it = 1; it <= o.max_iterations; ++it) {
     ++total_iterations_;
-    SparseMatrix A = mesh_pattern_.zero_matrix();
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 2);
+    const bool factorise = it == 1;
+    Eigen::MatrixXd Rv = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 2);
     {
       Stopwatch watch(cost_.assembly);
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -187,42 +174,44 @@ bool PfemSimulation::iterate(double dt) {
         const Triangle& t = mesh_.triangles[e];
         const auto xe = gather(nodes_.x, t);
         const auto pe = gather(nodes_.p, t);
+        const auto ve = gather(nodes_.v, t);
         geo[e] = P1Triangle(xe[0], xe[1], xe[2]);
         h_e[e] = mean_edge(xe);
         momentum_terms(geo[e], {gather(v_n, t), gather(a_n, t), dt, theta}, pe, fluid_, local[e], rhs_v[e]);
         for (int k = 0; k < 3; ++k)
-          if ((surface_edge_mask_[e] & (1u << k)) && wall_[t[(k + 1) % 3]] != wall_[t[(k + 2) % 3]])
+          if ((mesh_.surface_edge_mask[e] & (1u << k)) && wall_[t[(k + 1) % 3]] != wall_[t[(k + 2) % 3]])
             contact_edge_terms(geo[e], k, xe, pe, rhs_v[e]);
+        for (int i = 0; i < 3; ++i)  // the element's residual at the current velocities
+          for (int j = 0; j < 3; ++j) rhs_v[e][i] -= local[e][3 * i + j] * ve[j];
       }
-      mesh_pattern_.scatter(local, A);
       for (std::size_t e = 0; e < ne; ++e)
         for (int k = 0; k < 3; ++k) {
-          B(mesh_.triangles[e][k], 0) += rhs_v[e][k].x();
-          B(mesh_.triangles[e][k], 1) += rhs_v[e][k].y();
+          Rv(mesh_.triangles[e][k], 0) += rhs_v[e][k].x();
+          Rv(mesh_.triangles[e][k], 1) += rhs_v[e][k].y();
         }
-      apply_dirichlet(A, B, fixed_v, V);
+      for (std::size_t i = 0; i < n; ++i)
+        if (fixed_v[i]) Rv.row(static_cast<Eigen::Index>(i)).setZero();
     }
-    // Matrices are factorised at the first iteration only (modified Newton): each later one
-    // solves for the correction of the current residual, so the fixed point is the same.
     try {
       Stopwatch watch(cost_.solve);
-      for (std::size_t i = 0; i < n; ++i) Vk.row(static_cast<Eigen::Index>(i)) << nodes_.v[i].x(), nodes_.v[i].y();
-      const Eigen::MatrixXd residual = B - A * Vk;
-      if (it == 1) momentum_solver_->factorize(A);
-      X.setZero();
-      momentum_solver_->solve(residual, X);
-      X += Vk;
+      if (factorise) {
+        SparseMatrix A = mesh_pattern_.zero_matrix();
+        mesh_pattern_.scatter(local, A);
+        fix_unknowns(A, fixed_v);
+        momentum_solver_->factorize(A);
+      }
+      dV.setZero();
+      momentum_solver_->solve(Rv, dV);
     } catch (const std::runtime_error&) {
       return false;
     }
     double dv2 = 0, v2 = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 v_new(X(static_cast<Eigen::Index>(i), 0), X(static_cast<Eigen::Index>(i), 1));
-      dv2 += (v_new - nodes_.v[i]).squaredNorm();
-      v2 += v_new.squaredNorm();
-      nodes_.v[i] = v_new;
+      const Vec2 dv(dV(static_cast<Eigen::Index>(i), 0), dV(static_cast<Eigen::Index>(i), 1));
+      nodes_.v[i] += dv;
+      dv2 += dv.squaredNorm();
+      v2 += nodes_.v[i].squaredNorm();
     }
-    SparseMatrix J = pressure_pattern_.zero_matrix();
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 1);
     {
       Stopwatch watch(cost_.assembly);
@@ -232,32 +221,42 @@ bool PfemSimulation::iterate(double dt) {
         const double tau = continuity_terms(geo[e], h_e[e], gather(nodes_.v, t), gather(a_n, t), gather(nodes_.p, t),
                                             gather(p_n, t), dt, fluid_, local[e], rhs_p[e]);
         for (int k = 0; k < 3; ++k) {
-          if (!(surface_edge_mask_[e] & (1u << k))) continue;
+          if (!(mesh_.surface_edge_mask[e] & (1u << k))) continue;
           const std::array<std::uint8_t, 3> fluid{!wall_[t[0]], !wall_[t[1]], !wall_[t[2]]};
           free_surface_terms(geo[e], k, tau, gather(nodes_.x, t), gather(nodes_.p, t), fluid, local[e], rhs_p[e]);
         }
       }
-#pragma omp parallel num_threads(threads_)
-      {
-        std::vector<Vec2> d;  // per-thread scratch
-#pragma omp for schedule(static)
-        for (std::size_t c = 0; c < patches_.size(); ++c) {
-          const auto patch = patches_[c];
-          const std::size_t m = patch.size();
-          schur_block(patch, around_[static_cast<std::size_t>(patch[0])], mesh_.triangles, geo, theta * dt, fluid_,
-                      std::span<double>(schur).subspan(pressure_pattern_.extra_offset(c), m * m), d);
-        }
-      }
-      pressure_pattern_.scatter(local, J);
-      pressure_pattern_.scatter_extra(schur, J);
       for (std::size_t e = 0; e < ne; ++e)
         for (int k = 0; k < 3; ++k) R(mesh_.triangles[e][k], 0) -= rhs_p[e][k];
-      apply_dirichlet(J, R, fixed_p, P0);
+      for (std::size_t i = 0; i < n; ++i)
+        if (fixed_p[i]) R(static_cast<Eigen::Index>(i), 0) = 0;
     }
     try {
+      if (factorise) {
+        SparseMatrix J = pressure_pattern_.zero_matrix();
+        {
+          Stopwatch watch(cost_.assembly);
+          std::vector<double> schur(pressure_pattern_.extra_offset(patches_.size()));
+#pragma omp parallel num_threads(threads_)
+          {
+            std::vector<Vec2> d;  // per-thread scratch
+#pragma omp for schedule(static)
+            for (std::size_t c = 0; c < patches_.size(); ++c) {
+              const auto patch = patches_[c];
+              const std::size_t m = patch.size();
+              schur_block(patch, around_[static_cast<std::size_t>(patch[0])], mesh_.triangles, geo, theta * dt, fluid_,
+                          std::span<double>(schur).subspan(pressure_pattern_.extra_offset(c), m * m), d);
+            }
+          }
+          pressure_pattern_.scatter(local, J);
+          pressure_pattern_.scatter_extra(schur, J);
+          fix_unknowns(J, fixed_p);
+        }
+        Stopwatch watch(cost_.solve);
+        pressure_solver_->factorize(J);
+      }
       Stopwatch watch(cost_.solve);
       dP.setZero();
-      if (it == 1) pressure_solver_->factorize(J);
       pressure_solver_->solve(R, dP);
     } catch (const std::runtime_error&) {
       return false;

@@ -108,8 +108,6 @@ private:
   std::vector<std::uint8_t> wall_;
   FluidMesh mesh_;
   SparsePattern mesh_pattern_, pressure_pattern_;  // momentum; continuity with the Schur blocks
-  std::vector<std::uint8_t> surface_edge_mask_;  // per triangle, bit k: its edge opposite node k
-                                                 // is a free-surface edge
   Cliques around_, patches_;                       // triangles of each node; free velocity nodes' patches
   std::unique_ptr<SpdSolver> momentum_solver_, pressure_solver_;
   double t_ = 0, dt_ = 0, dt_cap_ = 0, area0_ = 0, remesh_area_change_ = 0,

@@ -28,8 +28,8 @@ Cliques node_triangles(const std::vector<Triangle>& triangles, std::size_t n) {
   return holders(n, triangles.size(), [&](std::size_t e) { return std::span<const std::int32_t>(triangles[e]); });
 }
 
-Cliques node_patches(const std::vector<Triangle>& triangles, std::size_t n, const std::vector<std::uint8_t>& include) {
-  const Cliques around = node_triangles(triangles, n);
+Cliques node_patches(const std::vector<Triangle>& triangles, const Cliques& around, const std::vector<std::uint8_t>& include) {
+  const std::size_t n = around.size();
   Cliques p;
   for (std::size_t k = 0; k < n; ++k) {
     if (!include[k]) continue;
@@ -43,12 +43,11 @@ Cliques node_patches(const std::vector<Triangle>& triangles, std::size_t n, cons
   return p;
 }
 
-SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, std::size_t nodes, const Cliques& extra)
-    : n_(nodes) {
+SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, const Cliques& in_triangles, const Cliques& extra)
+    : n_(in_triangles.size()) {
   // Column j: its diagonal and the nodes of every clique holding j, each once (marked by
   // seen[i] == j), sorted; then each clique's entries (i, j) take their slots from the
   // positions of the rows i in that column.
-  const Cliques in_triangles = node_triangles(triangles, n_);
   const Cliques in_extra = holders(n_, extra.size(), [&](std::size_t c) { return extra[c]; });
   slots_.resize(triangles.size());
   extra_offset_.assign(extra.size() + 1, 0);
@@ -112,21 +111,25 @@ void SparsePattern::scatter_extra(std::span<const double> local, SparseMatrix& A
   for (std::size_t k = 0; k < extra_slots_.size(); ++k) values[extra_slots_[k]] += local[k];
 }
 
-void apply_dirichlet(SparseMatrix& A, Eigen::MatrixXd& B, const std::vector<std::uint8_t>& fixed,
-                     const Eigen::MatrixXd& value) {
+void fix_unknowns(SparseMatrix& A, const std::vector<std::uint8_t>& fixed) {
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   double* a = A.valuePtr();
   for (int j = 0; j < A.cols(); ++j)
-    for (int k = outer[j]; k < outer[j + 1]; ++k) {
-      const int i = inner[k];
-      if (fixed[j]) {
-        if (!fixed[i]) B.row(i) -= a[k] * value.row(j);
-        a[k] = (i == j) ? 1.0 : 0.0;
-      } else if (fixed[i]) {
-        a[k] = 0.0;
-      }
-    }
+    for (int k = outer[j]; k < outer[j + 1]; ++k)
+      if (fixed[j] || fixed[inner[k]]) a[k] = (inner[k] == j) ? 1.0 : 0.0;
+}
+
+void apply_dirichlet(SparseMatrix& A, Eigen::MatrixXd& B, const std::vector<std::uint8_t>& fixed,
+                     const Eigen::MatrixXd& value) {
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* a = A.valuePtr();
+  for (int j = 0; j < A.cols(); ++j)
+    if (fixed[j])
+      for (int k = outer[j]; k < outer[j + 1]; ++k)
+        if (!fixed[inner[k]]) B.row(inner[k]) -= a[k] * value.row(j);
+  fix_unknowns(A, fixed);
   for (int i = 0; i < A.rows(); ++i)
     if (fixed[i]) B.row(i) = value.row(i);
 }

@@ -28,15 +28,17 @@ struct Cliques {
   }
 };
 
-// For every node k with include[k]: the nodes of the triangles around it (k included).
-Cliques node_patches(const std::vector<Triangle>& triangles, std::size_t nodes, const std::vector<std::uint8_t>& include);
 // For every node: the indices of the triangles holding it.
 Cliques node_triangles(const std::vector<Triangle>& triangles, std::size_t nodes);
+// For every node k with include[k]: the nodes of the triangles around it (k first), around the
+// node_triangles of the same triangles.
+Cliques node_patches(const std::vector<Triangle>& triangles, const Cliques& around, const std::vector<std::uint8_t>& include);
 
 class SparsePattern {
 public:
   SparsePattern() = default;
-  SparsePattern(const std::vector<Triangle>& triangles, std::size_t nodes, const Cliques& extra = Cliques{});
+  // around: node_triangles(triangles, nodes).
+  SparsePattern(const std::vector<Triangle>& triangles, const Cliques& around, const Cliques& extra = Cliques{});
 
   // A zeroed matrix of this pattern.
   SparseMatrix zero_matrix() const;
@@ -54,6 +56,10 @@ private:
   std::vector<std::size_t> extra_offset_;
   std::size_t n_ = 0;
 };
+
+// The rows and columns of the fixed unknowns become those of the identity: the Dirichlet
+// conditions of a correction that is zero at them (A stays symmetric).
+void fix_unknowns(SparseMatrix& A, const std::vector<std::uint8_t>& fixed);
 
 // Dirichlet conditions in place: for every fixed unknown i the row and column of A become those
 // of the identity and B(i, :) = value(i, :); the columns' products move to the right-hand side

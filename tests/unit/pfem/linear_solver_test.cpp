@@ -21,7 +21,7 @@ Poisson poisson_problem(int m) {
   for (int j = 0; j <= m; ++j)
     for (int i = 0; i <= m; ++i) x.emplace_back(static_cast<double>(i) / m, static_cast<double>(j) / m + 0.1 * (i % 2) / m);
   const auto tris = delaunay_triangles(x);
-  const SparsePattern pattern(tris, x.size());
+  const SparsePattern pattern(tris, node_triangles(tris, x.size()));
   std::vector<LocalMatrix> local(tris.size());
   for (std::size_t e = 0; e < tris.size(); ++e) {
     const P1Triangle t(x[tris[e][0]], x[tris[e][1]], x[tris[e][2]]);

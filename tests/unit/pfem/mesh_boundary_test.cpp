@@ -31,6 +31,16 @@ TEST(MeshBoundary, FreeSurfaceOfASmallSquare) {
     }
   // 4 + 4 + 4 free-surface edges (sides and top); the bed's edges are wall boundary.
   EXPECT_EQ(m.free_surface_edges.size(), 12u);
+  // Each of them marked once, in its triangle, by the bit of the node opposite it.
+  ASSERT_EQ(m.surface_edge_mask.size(), m.triangles.size());
+  std::vector<std::uint64_t> marked, listed;
+  for (std::size_t e = 0; e < m.triangles.size(); ++e)
+    for (int k = 0; k < 3; ++k)
+      if (m.surface_edge_mask[e] & (1u << k)) marked.push_back(edge_key(m.triangles[e][(k + 1) % 3], m.triangles[e][(k + 2) % 3]));
+  for (const Edge& edge : m.free_surface_edges) listed.push_back(edge_key(edge[0], edge[1]));
+  std::sort(marked.begin(), marked.end());
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(marked, listed);
 }
 
 TEST(MeshBoundary, IsolatedNodeIsInNoTriangle) {

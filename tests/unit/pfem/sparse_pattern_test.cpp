@@ -11,7 +11,7 @@ namespace {
 struct Mesh {
   std::vector<Vec2> x;
   std::vector<Triangle> triangles;
-  Cliques patches;
+  Cliques around, patches;
 };
 
 // A perturbed 8 x 6 lattice with the node patches of every third node.
@@ -22,14 +22,15 @@ Mesh lattice_mesh() {
   m.triangles = delaunay_triangles(m.x);
   std::vector<std::uint8_t> include(m.x.size());
   for (std::size_t k = 0; k < include.size(); k += 3) include[k] = 1;
-  m.patches = node_patches(m.triangles, m.x.size(), include);
+  m.around = node_triangles(m.triangles, m.x.size());
+  m.patches = node_patches(m.triangles, m.around, include);
   return m;
 }
 
 TEST(SparsePattern, MatchesEigenTripletAssembly) {
   const Mesh m = lattice_mesh();
   const auto n = static_cast<int>(m.x.size());
-  const SparsePattern pattern(m.triangles, m.x.size(), m.patches);
+  const SparsePattern pattern(m.triangles, m.around, m.patches);
   std::vector<Eigen::Triplet<double>> triplets;
   for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, 0.5);
   std::vector<LocalMatrix> local(m.triangles.size());
@@ -65,7 +66,7 @@ TEST(SparsePattern, MatchesEigenTripletAssembly) {
 
 TEST(SparsePattern, EveryColumnSortedWithItsDiagonal) {
   const Mesh m = lattice_mesh();
-  const SparseMatrix A = SparsePattern(m.triangles, m.x.size()).zero_matrix();
+  const SparseMatrix A = SparsePattern(m.triangles, m.around).zero_matrix();
   for (int j = 0; j < A.cols(); ++j) {
     bool diagonal = false;
     for (int k = A.outerIndexPtr()[j]; k < A.outerIndexPtr()[j + 1]; ++k) {
