@@ -69,7 +69,12 @@ std::vector<std::uint8_t> wet_walls(const std::vector<Triangle>& delaunay, std::
 bool within_alpha(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags, double h, const AlphaRules& rules) {
   const bool interior = std::none_of(t.begin(), t.end(), [&](std::int32_t i) { return flags.wall[i] || flags.surface[i]; });
   const double factor = interior ? rules.interior_factor : rules.boundary_factor;
-  return circumradius(x[t[0]], x[t[1]], x[t[2]]) < rules.alpha * h * factor * (of_previous_mesh(t, flags) ? rules.keep_factor : 1.0);
+  const double r = circumradius(x[t[0]], x[t[1]], x[t[2]]);
+  const double limit = rules.alpha * h * factor;
+  // Only a triangle between both limits needs the (costlier) look-up in the previous mesh.
+  if (r < limit * std::min(1.0, rules.keep_factor)) return true;
+  if (r >= limit * std::max(1.0, rules.keep_factor)) return false;
+  return r < limit * (of_previous_mesh(t, flags) ? rules.keep_factor : 1.0);
 }
 
 bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const Vec2> v,
