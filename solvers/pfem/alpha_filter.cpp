@@ -30,18 +30,21 @@ bool dry_steep_wall(const Triangle& t, std::span<const Vec2> x, const NodeFlags&
   return steep && f.y() < std::min(w1.y(), w2.y());
 }
 
-// A triangle of two fluid nodes and a wall node above both and beside both (x outside their
-// span): the surface reaching up and sideways to a wall node, as to the paddle above the water
-// line. Under a box's bottom the wall node lies between the fluid nodes and may join them.
-bool reaches_up_to_wall(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags) {
+// A triangle of two fluid nodes and a wall node that is not the water's: the wall node above
+// both and beside both (x outside their span), the surface reaching up and sideways to a wall
+// node, as to the paddle above the water line; or below both, the bed under or ahead of a
+// tongue of surface nodes (the triangle would fill the air between them). Under a box's bottom
+// the wall node lies above and between the fluid nodes and may join them.
+bool bridges_to_wall(const Triangle& t, std::span<const Vec2> x, const NodeFlags& flags) {
   int k = 0;
   while (!flags.wall[t[k]]) ++k;
   const Vec2& w = x[t[k]];
   const Vec2& a = x[t[(k + 1) % 3]];
   const Vec2& b = x[t[(k + 2) % 3]];
   const bool above = w.y() > std::max(a.y(), b.y());
+  const bool below = w.y() < std::min(a.y(), b.y());
   const bool beside = w.x() < std::min(a.x(), b.x()) || w.x() > std::max(a.x(), b.x());
-  return above && beside;
+  return (above && beside) || below;
 }
 
 // Whether the triangle's three edges are edges of the previous mesh.
@@ -87,7 +90,7 @@ bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const V
   }
   if (walls == 3 || (walls == 2 && dry > 0)) return false;
   if (walls == 2 && surface == 1 && dry_steep_wall(t, x, flags)) return false;
-  if (walls == 1 && dry == 1 && surface == 2 && reaches_up_to_wall(t, x, flags)) return false;
+  if (walls == 1 && dry == 1 && surface == 2 && bridges_to_wall(t, x, flags)) return false;
   if (!within_alpha(t, x, flags, h, rules)) return false;
   if (surface == 3) {
     double lo = INFINITY, hi = 0;

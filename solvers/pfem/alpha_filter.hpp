@@ -15,8 +15,12 @@
 //   of two free-surface nodes and a dry wall node above and beside both: the surface would
 //   climb the paddle or an end wall (focused_impact at dx 0.1 m gained 4.9 % of its area in
 //   17.6 s that way once long surface edges were split, and stopped on the guard; with the
-//   rule it runs its 20 s, +1.27 %). A dry wall node above and between them (a box's bottom)
-//   may join them: water within a spacing of the box touches it (air_gap_test);
+//   rule it runs its 20 s, +1.27 %); and one of two free-surface nodes and a dry wall node
+//   below both: the bed under or ahead of a tongue of surface nodes, whose triangle would fill
+//   the air between them (the dam break at dx 0.04 m gained up to 1.19 % of its area by
+//   T = 2.6 and led Martin and Moyce by 16-21 % at T = 1-1.22; with the rule 0.42 % and
+//   12-13 %). A dry wall node above and between them (a box's bottom) may join them: water
+//   within a spacing of the box touches it (air_gap_test);
 // - a triangle of free-surface nodes only (previous mesh) whose nodal speeds differ by more than
 //   speed_ratio and whose area is shrinking is rejected: it would bridge two approaching free
 //   surfaces (a jet reaching a pool) before they touch.

@@ -87,6 +87,26 @@ TEST(AlphaFilter, TwoSurfaceNodesDoNotReachADryWallNode) {
   EXPECT_TRUE(c.keep());
 }
 
+TEST(AlphaFilter, TwoSurfaceNodesMakeNoTriangleWithADryBedNodeBelowBoth) {
+  // Surface nodes (0, 0.5) and (1, 0.6) of a tongue, a dry bed node (0.5, 0) under them: the
+  // triangle would fill the air under the tongue; so would one with a bed node ahead of it
+  // (1.2, 0). Kept once the bed node is wet, or with an interior fluid node.
+  Case c = triangle({0, 0.5}, {1, 0.6}, {0.5, 0});
+  c.wall = {0, 0, 1};
+  c.surface = {1, 1, 0};
+  for (const Vec2 bed : {Vec2(0.5, 0), Vec2(1.2, 0)}) {
+    c.x[2] = bed;
+    c.surface = {1, 1, 0};
+    c.wet = {0, 0, 0};
+    EXPECT_FALSE(c.keep()) << bed.x();
+    c.wet = {0, 0, 1};
+    EXPECT_TRUE(c.keep()) << bed.x();
+    c.wet = {0, 0, 0};
+    c.surface = {0, 1, 0};
+    EXPECT_TRUE(c.keep()) << bed.x();
+  }
+}
+
 TEST(AlphaFilter, RejectsFreeSurfaceTrianglesOfApproachingSurfaces) {
   // Two free-surface nodes at rest, a third falling onto them: speeds differ, area shrinks.
   Case c = triangle({0, 0}, {1, 0}, {0.5, 0.8});
