@@ -11,10 +11,12 @@ add_dependencies(regular_validation_test twinflume)
 # free surface kept the continuity rows (commit 1ad62f0: WGA -4.7 %, WGB -8.0 %) and misses by a
 # hair since the contact-edge term (commit 3c29073: -2.2 %, -10.3 %); since the FIC term takes
 # the inertia (commit 3566304) it passes, with WGA -1.1 % and WGB -1.8 % then and -2.7 % and
-# -1.9 % with the outline-keeping remeshing (commit 87e98f7, phase 0.002 and 0.007 T). Its
-# 19,000 nodes take 10 minutes on two threads alone, too long for the suite:
-# RegularValidation.U15ShortPfem is run by hand.
-add_test(NAME regular_validation.U15ShortSph COMMAND regular_validation_test
-         --gtest_filter=RegularValidation.U15ShortSph)
-set_tests_properties(regular_validation.U15ShortSph PROPERTIES LABELS "validation" TIMEOUT 1200
-                     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+# -1.9 % with the outline-keeping remeshing (commit 87e98f7, phase 0.002 and 0.007 T), and
+# -0.5 % and -0.9 % at commit cd6582d (phase 0.002 and 0.007 T), whose steps made its 19,000
+# nodes take 4 min 44 s on two threads alone (10 minutes before): it joins the suite.
+foreach(solver Sph Pfem)
+  add_test(NAME regular_validation.U15Short${solver} COMMAND regular_validation_test
+           --gtest_filter=RegularValidation.U15Short${solver})
+  set_tests_properties(regular_validation.U15Short${solver} PROPERTIES LABELS "validation" TIMEOUT 1800
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endforeach()
