@@ -53,7 +53,7 @@ constexpr const char* kCsvColumns[] = {
     "crest_stokes2_m", "phase_lag_s", "phase_error_T", "nrmse", "nrmse_stokes2", "peak_error", "window_start_s",
     "window_end_s", "waves", "wall_s", "cpu_s", "n_fluid", "n_wall", "steps", "threads",
     "reference_kind", "row_type", "role", "max_m", "t_max_s", "max_ref_m", "t_max_ref_s", "max_error",
-    "arrival_s", "arrival_ref_s", "arrival_error_s", "nrmse_third_order",
+    "max_ref_clipped", "arrival_s", "arrival_ref_s", "arrival_error_s", "nrmse_third_order",
     "runup_m", "t_runup_s", "runup_ref_m", "runup_error", "crest_speed_mps", "crest_speed_ref_mps",
     "crest_speed_error", "p_max_pa", "t_p_max_s", "p_min_pa", "t_p_min_s", "impulse_pa_s", "impulse_start_s",
     "impulse_end_s"};
@@ -130,6 +130,7 @@ json event_gauge_json(const EventGaugeMetrics& g) {
           {"max_ref_m", finite_or_null(g.max_ref_m)},
           {"t_max_ref_s", finite_or_null(g.t_max_ref_s)},
           {"max_error", finite_or_null(g.max_error)},
+          {"max_ref_clipped", g.max_ref_clipped},
           {"crest_m", finite_or_null(g.crest_m)},
           {"arrival_s", finite_or_null(g.arrival_s)},
           {"arrival_ref_s", finite_or_null(g.arrival_ref_s)},
@@ -479,6 +480,7 @@ std::string metrics_csv(const SweepResults& results) {
         row.set("max_ref_m", cell(g.max_ref_m));
         row.set("t_max_ref_s", cell(g.t_max_ref_s));
         row.set("max_error", cell(g.max_error));
+        if (g.role == GaugeRole::measured) row.set("max_ref_clipped", g.max_ref_clipped ? "1" : "0");
         row.set("arrival_s", cell(g.arrival_s));
         row.set("arrival_ref_s", cell(g.arrival_ref_s));
         row.set("arrival_error_s", cell(g.arrival_error_s));

@@ -14,7 +14,8 @@
 //   reference_kind (regular_theory, nthmp_bp05_measured, solitary_theory, focused_linear, none),
 //   row_type (gauge or probe), role (gauge_role: measured, theory, linear, wall, none; "" for
 //   regular gauges and probes),
-//   max_m, t_max_s, max_ref_m, t_max_ref_s, max_error, arrival_s, arrival_ref_s,
+//   max_m, t_max_s, max_ref_m, t_max_ref_s, max_error, max_ref_clipped (1 where the lab record
+//   is clipped at its gauge's range: no max_error), arrival_s, arrival_ref_s,
 //   arrival_error_s, nrmse_third_order                          (transient gauges)
 //   runup_m, t_runup_s, runup_ref_m, runup_error,
 //   crest_speed_mps, crest_speed_ref_mps, crest_speed_error     (run-level: every row of the run)

@@ -30,6 +30,9 @@ struct EventGaugeMetrics {
   // (max_m - max_ref_m) / max_ref_m.
   double max_m = nan, t_max_s = nan;
   double max_ref_m = nan, t_max_ref_s = nan, max_error = nan;
+  // A laboratory record held at its gauge's range at the top (record_clipping.hpp): max_ref_m is
+  // a lower bound and max_error is NaN.
+  bool max_ref_clipped = false;
   // The run's first crest (first excursion above half its own maximum, signal_extrema.hpp): its
   // top, and its arrival time (the top's time for lab gauges, the half-height midpoint for the
   // solitary theory gauges); the reference's arrival, and arrival_s - arrival_ref_s.

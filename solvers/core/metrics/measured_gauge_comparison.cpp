@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/metrics/error_norms.hpp"
+#include "core/metrics/record_clipping.hpp"
 #include "core/metrics/signal_extrema.hpp"
 
 namespace tf {
@@ -48,8 +49,12 @@ EventGaugeMetrics compare_measured_gauge(SampledSignal run, SampledSignal lab, c
   if (const auto top = signal_maximum(lab, m.window)) {
     m.max_ref_m = top->value;
     m.t_max_ref_s = top->t;
-    if (top->value > 0) {
-      m.max_error = (m.max_m - m.max_ref_m) / m.max_ref_m;
+    if (const auto level = clipping_level(lab, m.window)) {
+      m.max_ref_clipped = true;
+      m.max_ref_m = *level;  // the plateau: a parabola through its edge would overshoot it
+    }
+    if (m.max_ref_m > 0) {
+      if (!m.max_ref_clipped) m.max_error = (m.max_m - m.max_ref_m) / m.max_ref_m;
       const std::vector<double> on_run = resample_linear(lab, run.t);
       m.nrmse = normalised_rms_error(run.t, run.v, on_run, m.window, m.max_ref_m).value_or(EventGaugeMetrics::nan);
     }

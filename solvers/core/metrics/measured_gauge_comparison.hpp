@@ -1,7 +1,9 @@
 #pragma once
 // One gauge of a run against a laboratory record of the same gauge on the same clock (issue 6,
 // composite beach; NTHMP practice), over the overlap of the run and the record:
-//   maximum amplitude: the highest elevation of each, max_error = (run - lab) / lab;
+//   maximum amplitude: the highest elevation of each, max_error = (run - lab) / lab; none
+//                      where the record is clipped at its gauge's range (record_clipping.hpp):
+//                      max_ref_clipped says so and max_ref_m is then a lower bound;
 //   first crest:       the top of the first excursion above half the signal's own maximum
 //                      (signal_extrema.hpp), each signal its own threshold, so that a wave
 //                      smaller or larger than the lab's still has its first crest; arrival = the

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "synthetic_signals.hpp"
@@ -90,6 +91,27 @@ TEST(MeasuredGaugeComparison, NoOverlapGivesNoNumbers) {
   const EventGaugeMetrics m = compare_measured_gauge({run.t, run.v}, {lab.t, lab.v}, "G4", 12.64);
   EXPECT_TRUE(std::isnan(m.max_error));
   EXPECT_TRUE(std::isnan(m.nrmse));
+}
+
+TEST(MeasuredGaugeComparison, AClippedRecordGivesNoMaximumError) {
+  // The lab gauge saturates at 60 % of the crest (record_clipping.hpp): its maximum is a lower
+  // bound (the plateau's level), so there is no maximum error; the NRMSE stands.
+  const double A = 0.08, tc = 276.0, tau = 0.15;
+  const auto lab = sample([&](double t) { return std::min(record(A, tc, tau)(t), 0.6 * A); }, 265.05, 295.0, 20.0);
+  const auto run = sample(record(A, tc, tau), 258.0, 285.0, 20.0);
+  const EventGaugeMetrics m = compare_measured_gauge({run.t, run.v}, {lab.t, lab.v}, "G10", 22.80);
+  EXPECT_TRUE(m.max_ref_clipped);
+  EXPECT_NEAR(m.max_ref_m, 0.6 * A, 1e-12);
+  EXPECT_TRUE(std::isnan(m.max_error));
+  EXPECT_NEAR(m.max_m, A, 1e-3 * A);
+  EXPECT_TRUE(std::isfinite(m.nrmse));
+}
+
+TEST(MeasuredGaugeComparison, AnUnclippedRecordSaysSo) {
+  const auto lab = sample(record(0.01, 272.0, 0.5), 265.05, 295.0, 20.0);
+  const EventGaugeMetrics m = compare_measured_gauge({lab.t, lab.v}, {lab.t, lab.v}, "G5", 15.04);
+  EXPECT_FALSE(m.max_ref_clipped);
+  EXPECT_NEAR(m.max_error, 0.0, 1e-12);
 }
 
 }  // namespace
