@@ -28,7 +28,8 @@ int check(const std::string& file) {
   std::printf("time: %g to %g s; dx = %g m (%.1f spacings over the paddle depth)\n", s.time.start,
               s.time.end, s.dx, f.paddle_depth() / s.dx);
   for (const auto& g : s.gauges) {
-    std::printf("gauge %s: x = %g m, still depth %.4g m", g.name.c_str(), g.x, f.depth(g.x));
+    std::printf("gauge %s: x = %g m%s, still depth %.4g m", g.name.c_str(), g.x,
+                g.on_right_wall ? " (on the right wall: the run-up)" : "", f.depth(g.x));
     if (auto t = wave_arrival_time(s, g.x)) std::printf(", wave arrives at t = %.2f s", *t);
     std::printf("\n");
   }

@@ -20,6 +20,15 @@ double PfemSimulation::surface_elevation(double x) const {
   return y_top - scene_.flume.still_water_level;
 }
 
+double PfemSimulation::runup_elevation() const {
+  const Flume& f = scene_.flume;
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (!wall_[i] && mesh_.in_mesh[i] && f.x_end() - nodes_.x[i].x() < 1.5 * h_) top = std::max(top, nodes_.x[i].y());
+  if (!std::isfinite(top)) top = f.bed_y(f.x_end());
+  return top - f.still_water_level;
+}
+
 double PfemSimulation::probe_pressure(const PressureProbe& probe) const {
   // Barycentric coordinates of the probe point; the triangle whose smallest one is largest
   // holds the point (a point on a wall face may sit a rounding error outside).

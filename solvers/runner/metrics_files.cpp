@@ -307,7 +307,11 @@ json scene_json(const SceneSummary& s) {
   for (const auto& p : s.scene.probes)
     j["probes"].push_back({{"name", p.name}, {"point_m", {p.point.x(), p.point.y()}}, {"face", p.face}});
   if (s.transient) j["transient_reference"] = transient_reference_json(*s.transient, s.scene);
-  for (const auto& g : s.scene.gauges) j["gauges"].push_back({{"name", g.name}, {"x_m", g.x}});
+  for (const auto& g : s.scene.gauges) {
+    json gauge = {{"name", g.name}, {"x_m", g.x}};
+    if (g.on_right_wall) gauge["face"] = "right_wall";  // a run-up gauge: the highest water on the wall
+    j["gauges"].push_back(gauge);
+  }
   if (s.reference) {
     json windows = json::array();
     for (std::size_t g = 0; g < s.reference->windows.size(); ++g) {

@@ -2,6 +2,7 @@
 // kernel-interpolated fluid fraction phi(y) = sum_b V_b W(|(x, y) - x_b|) (1 inside the fluid,
 // about 1/2 on a free surface) falls below 1/2. phi is sampled every dx/4 from the bed up to
 // the highest fluid particle near the line, and the crossing is interpolated linearly.
+// Run-up gauges on the right wall take the highest fluid next to the wall instead.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -60,6 +61,16 @@ double SphSimulation::surface_elevation(double x) const {
     return surface_y(x, y_bed, fluid_, fluid_grid_, K, numerics_.dx);
   });
   return ys - scene_.flume.still_water_level;
+}
+
+double SphSimulation::runup_elevation() const {
+  const Flume& f = scene_.flume;
+  const double dx = numerics_.dx;
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < fluid_.size(); ++i)
+    if (f.x_end() - fluid_.x[i] < 1.5 * dx) top = std::max(top, fluid_.y[i] + 0.5 * dx);
+  if (!std::isfinite(top)) top = f.bed_y(f.x_end());
+  return top - f.still_water_level;
 }
 
 }  // namespace tf::sph

@@ -15,7 +15,7 @@ enum class GaugeRole {
   measured,  // a laboratory record (composite beach G4..G10)
   theory,    // solitary-wave theory at a constant-depth gauge
   linear,    // the linear focused-wave prediction, before breaking
-  wall,      // the gauge in front of the wall: its maximum is the run-up
+  wall,      // the gauge on the wall: its maximum is the run-up
   none,      // no reference: the gauge compares the solvers with each other
 };
 const char* to_string(GaugeRole role);

@@ -10,7 +10,7 @@
 //                      top's time, arrival_error_s = run - lab;
 //   nrmse:             RMS(run - lab) / lab maximum, the lab record interpolated linearly onto
 //                      the run's samples.
-// And the run-up on a wall: the highest elevation above still water of the gauge in front of it.
+// And the run-up on a wall: the highest water on the wall above still water (the gauge on it).
 #include <optional>
 #include <string>
 

@@ -46,7 +46,7 @@ std::optional<Nthmp5Reference> nthmp_bp05_reference(const Scene& scene) {
     for (std::size_t k = 0; k < bp::gauge_count; ++k)
       if (gauge.name == bp::gauge_names[k] && std::abs(gauge.x - lab_x[k]) <= kSamePosition) index = k;
     ref.measured.push_back(index);
-    if (gauge.name == kWallGauge) ref.wall_gauge = g;
+    if (gauge.on_right_wall) ref.wall_gauge = g;
     else if (!index) unmatched += " " + gauge.name;
   }
   ref.method = std::string("nthmp_bp05 case ") + bp::letter(ref.which) + ": measured elevation at G4..G10 (" +
@@ -55,10 +55,9 @@ std::optional<Nthmp5Reference> nthmp_bp05_reference(const Scene& scene) {
                "). Per gauge over the overlap of the run and the record: maximum elevation and its signed error; "
                "arrival of the first crest (the top of the first excursion above half the signal's own maximum, "
                "each signal its own) and run minus lab; NRMSE = RMS(run - lab) / lab maximum. Run-up: the "
-               "highest elevation above still water of the gauge '" + std::string(kWallGauge) +
-               "' in front of the wall, over the whole run.";
+               "highest water on the wall above still water (the gauge on the right wall), over the whole run.";
   if (!unmatched.empty()) ref.method += " Gauges without a lab record at their position:" + unmatched + ".";
-  if (!ref.wall_gauge) ref.method += " No gauge named '" + std::string(kWallGauge) + "': no run-up.";
+  if (!ref.wall_gauge) ref.method += " No gauge on the right wall: no run-up.";
   return ref;
 }
 

@@ -14,16 +14,12 @@
 
 namespace tf {
 
-// The gauge that stands just in front of the wall, in the water at rest: its highest elevation
-// above still water is the run-up, the highest water on the wall (run3abc.txt's R).
-inline constexpr const char* kWallGauge = "wall";
-
 struct Nthmp5Reference {
   nthmp_bp05::Case which = nthmp_bp05::Case::A;
   nthmp_bp05::GaugeRecord record;  // measured G4..G10 (case C's G4 corrected), lab clock
   // Per scene gauge: the index of its record in G4..G10, nullopt when it has none.
   std::vector<std::optional<std::size_t>> measured;
-  std::optional<std::size_t> wall_gauge;  // the scene gauge named kWallGauge
+  std::optional<std::size_t> wall_gauge;  // the scene gauge on the right wall: its highest water is the run-up (run3abc.txt R)
   double runup_m = 0;                     // measured maximum run-up on the wall
   std::string method;
 };

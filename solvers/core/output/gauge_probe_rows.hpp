@@ -1,7 +1,7 @@
 #pragma once
 // The gauge and probe rows of a run, written when their schedules are due; shared by both
-// solvers' drivers. Sim provides surface_elevation(x) (m above still water) and
-// probe_pressure(probe) (Pa).
+// solvers' drivers. Sim provides surface_elevation(x) and runup_elevation() (m above still
+// water, scene.hpp's Gauge) and probe_pressure(probe) (Pa).
 #include <vector>
 
 #include "core/output/output_schedule.hpp"
@@ -16,7 +16,7 @@ void write_gauge_and_probe_rows(const Scene& scene, const Sim& sim, double t, Sc
   std::vector<double> row;
   if (gauges.due(t)) {
     row.assign(1, t);
-    for (const auto& g : scene.gauges) row.push_back(sim.surface_elevation(g.x));
+    for (const auto& g : scene.gauges) row.push_back(g.on_right_wall ? sim.runup_elevation() : sim.surface_elevation(g.x));
     folder.gauges().write_row(row);
   }
   if (probes.due(t)) {

@@ -47,9 +47,13 @@ struct Obstacle {
   std::vector<std::string> face_names;
 };
 
+// A wave gauge: the free-surface elevation above still water on the vertical line at x; or, on
+// the right wall (`face = "right_wall"`, x = the wall's), the run-up: the highest water on the
+// wall above still water.
 struct Gauge {
   std::string name;
-  double x = 0;  // free-surface elevation is sampled on the vertical line at x
+  double x = 0;
+  bool on_right_wall = false;
 };
 
 // A pressure probe sits on a named solid face: "<obstacle>.<face>", "bottom", "right_wall" or

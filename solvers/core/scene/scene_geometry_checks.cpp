@@ -27,7 +27,7 @@ void check_gauges(const Scene& s, TomlTable& root) {
   auto tables = root.tables("gauge");
   for (std::size_t i = 0; i < s.gauges.size(); ++i) {
     const Gauge& g = s.gauges[i];
-    if (!(g.x > 0 && g.x < s.flume.x_end()))
+    if (!g.on_right_wall && !(g.x > 0 && g.x < s.flume.x_end()))
       tables[i].fail("x", "expected gauge '" + g.name + "' inside the flume (0 < x < " +
                               format_number(s.flume.x_end()) + "), got x = " + format_number(g.x));
   }

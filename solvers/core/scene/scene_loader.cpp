@@ -71,10 +71,19 @@ Obstacle read_obstacle(TomlTable t) {
   return o;
 }
 
-Gauge read_gauge(TomlTable t) {
+Gauge read_gauge(TomlTable t, const Flume& flume) {
   Gauge g;
   g.name = t.text("name");
-  g.x = t.number("x");
+  if (t.has("face")) {
+    if (t.has("x")) t.fail("x", "expected either x (a vertical line) or face (the wall's run-up), not both");
+    if (t.text("face") != "right_wall")
+      t.fail("face", "expected \"right_wall\" (a run-up gauge stands on the vertical end wall)");
+    if (!flume.right_wall) t.fail("face", "expected flume.right_wall = true for a gauge on the right wall");
+    g.on_right_wall = true;
+    g.x = flume.x_end();
+  } else {
+    g.x = t.number("x");
+  }
   t.finish();
   return g;
 }
@@ -154,7 +163,7 @@ Scene load_scene(const std::filesystem::path& file) {
   res.finish();
 
   for (auto& t : root.tables("obstacle")) s.obstacles.push_back(read_obstacle(t));
-  for (auto& t : root.tables("gauge")) s.gauges.push_back(read_gauge(t));
+  for (auto& t : root.tables("gauge")) s.gauges.push_back(read_gauge(t, s.flume));
   for (auto& t : root.tables("probe")) s.probes.push_back(read_probe(t));
   require_unique_names(root, "obstacle", s.obstacles);
   require_unique_names(root, "gauge", s.gauges);

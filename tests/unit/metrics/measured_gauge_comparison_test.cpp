@@ -76,13 +76,13 @@ TEST(MeasuredGaugeComparison, RunupIsTheWallGaugesHighestWater) {
         return -0.047 + (0.030 + 0.047) * s * s;  // dry (bed level) before the wave
       },
       258.0, 285.0, 20.0);
-  const auto r = compare_runup({wall.t, wall.v}, "wall", 23.205, 0.0274);
+  const auto r = compare_runup({wall.t, wall.v}, "wall", 23.23, 0.0274);
   ASSERT_TRUE(r);
   EXPECT_NEAR(r->runup_m, 0.030, 1e-6);
   EXPECT_NEAR(r->t_runup_s, 281.0, 1e-3);
   EXPECT_NEAR(r->runup_error, 0.030 / 0.0274 - 1, 1e-4);
   std::vector<double> none;
-  EXPECT_FALSE(compare_runup({none, none}, "wall", 23.205, 0.0274));
+  EXPECT_FALSE(compare_runup({none, none}, "wall", 23.23, 0.0274));
 }
 
 TEST(MeasuredGaugeComparison, NoOverlapGivesNoNumbers) {

@@ -91,10 +91,10 @@ TEST(BenchmarkScenes, CompositeBeachFollowsTheNthmpGeometry) {
       EXPECT_EQ(s.gauges[g].name, bp::gauge_names[g]);
       EXPECT_DOUBLE_EQ(s.gauges[g].x, bp::g5_to_g10_positions[g - 1]);
     }
-    // In front of the wall, within half the coarsest dx (0.05 m), in the water at rest.
+    // On the wall: the run-up gauge.
     EXPECT_EQ(s.gauges.back().name, "wall");
-    EXPECT_LE(bp::wall_position - s.gauges.back().x, 0.025 + 1e-12);
-    EXPECT_GT(s.flume.depth(s.gauges.back().x), 0.0);
+    EXPECT_TRUE(s.gauges.back().on_right_wall);
+    EXPECT_DOUBLE_EQ(s.gauges.back().x, bp::wall_position);
     EXPECT_DOUBLE_EQ(s.time.start, 258.0);  // lab clock of the first paddle sample
   }
 }

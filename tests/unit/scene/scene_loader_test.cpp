@@ -12,16 +12,23 @@ namespace {
 const std::filesystem::path kMinimal =
     std::filesystem::path(TWINFLUME_SOURCE_DIR) / "tests/scenes/valid_minimal.toml";
 
-std::filesystem::path write_variant(const std::string& name, const std::string& from,
-                                    const std::string& to) {
+// valid_minimal.toml with the first occurrence of each `from` replaced by its `to`.
+std::filesystem::path write_variant(const std::string& name,
+                                    std::initializer_list<std::pair<std::string, std::string>> edits) {
   std::ifstream in(kMinimal);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
   const auto path = std::filesystem::temp_directory_path() / ("twinflume_" + name + ".toml");
   std::ofstream(path) << text;
   return path;
+}
+
+std::filesystem::path write_variant(const std::string& name, const std::string& from, const std::string& to) {
+  return write_variant(name, {{from, to}});
 }
 
 TEST(SceneLoader, ReadsTheMinimalSceneWithDefaults) {
@@ -61,6 +68,35 @@ TEST(SceneLoader, ErrorInAnArrayOfTablesNamesTheElement) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "gauge[0].x");
     EXPECT_EQ(e.line(), 24u);
+  }
+}
+
+TEST(SceneLoader, ARunupGaugeStandsOnTheRightWall) {
+  const Scene s = load_scene(
+      write_variant("runup_gauge", {{"x = 2.0", "face = \"right_wall\""}, {"gauge.G1.x", "gauge.G1.face"}}));
+  ASSERT_EQ(s.gauges.size(), 1u);
+  EXPECT_TRUE(s.gauges[0].on_right_wall);
+  EXPECT_DOUBLE_EQ(s.gauges[0].x, s.flume.x_end());
+  EXPECT_FALSE(load_scene(kMinimal).gauges[0].on_right_wall);
+}
+
+TEST(SceneLoader, ARunupGaugeNeedsTheRightWallAndNoX) {
+  const std::pair<std::string, std::string> bad[] = {{"face = \"bottom\"", "gauge[0].face"},
+                                                     {"x = 2.0\nface = \"right_wall\"", "gauge[0].x"}};
+  for (const auto& [to, key] : bad) {
+    try {
+      load_scene(write_variant("bad_runup_gauge", "x = 2.0", to));
+      FAIL() << to << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << to;
+    }
+  }
+  try {
+    load_scene(write_variant("open_end", {{"right_wall = true", "right_wall = false"},
+                                          {"x = 2.0", "face = \"right_wall\""}}));
+    FAIL() << "a run-up gauge without a right wall was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "gauge[0].face");
   }
 }
 
