@@ -26,8 +26,9 @@ struct SphOptions {
   double cfl = 0.2;                     // acoustic Courant number (paper eq. 9)
   double force_cfl = 0.25;              // dt <= force_cfl sqrt(h / |a|max)
   WallCondition wall = WallCondition::free_slip;  // free_slip: walls enter the artificial
-                                        // viscosity with their own velocity and skip the laminar
-                                        // term; no_slip: both terms see 2 u_w - v~ (Adami 2012)
+                                        // viscosity with the fluid's velocity mirrored in them
+                                        // and skip the laminar term; no_slip: both terms see
+                                        // 2 u_w - v~ (Adami 2012); solvers/sph/wall_pressure.hpp
   SphShifting shifting = SphShifting::none;  // lind: Fickian particle shifting (Lind et al.
                                         // 2012), delta r = -D grad C with D = A h |v| dt (Skillen
                                         // et al. 2013), tangential only near the free surface,

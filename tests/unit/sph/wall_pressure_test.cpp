@@ -100,5 +100,41 @@ TEST(AdamiWallPressure, WallAccelerationAddsInertialPressure) {
   EXPECT_GT(p, 100.0 + a * rho0 * dx);  // at least rho a times the nearest fluid row's distance
 }
 
+// Fluid sliding along the bed at U and sinking onto it at V: the bed's dummy particles show the
+// viscous terms the fluid mirrored in the bed (free slip: (U, V) seen as (U, -V)) or reversed
+// about the wall's velocity (no slip: (-U, -V)).
+TEST(AdamiWallVelocity, FreeSlipMirrorsTheFluidNoSlipReversesIt) {
+  Column c = hydrostatic_column();
+  const double U = 0.7, V = -0.2;
+  c.fluid.vx.assign(c.fluid.size(), U);
+  c.fluid.vy.assign(c.fluid.size(), V);
+  const WendlandC2 K(1.5 * dx);
+  for (const bool no_slip : {false, true}) {
+    update_wall_pressure(c.walls, c.fluid, c.grid, K, parameters(), 0.0, no_slip);
+    for (std::size_t i = 0; i < c.walls.size(); ++i) {
+      if (c.walls.x[i] < 0.1 || c.walls.x[i] > 0.3 || c.walls.y[i] < -0.04) continue;
+      EXPECT_NEAR(c.walls.vx[i], no_slip ? -U : U, 1e-9) << "no_slip " << no_slip;
+      EXPECT_NEAR(c.walls.vy[i], -V, 1e-9) << "no_slip " << no_slip;
+    }
+  }
+}
+
+TEST(AdamiWallVelocity, FreeSlipKeepsTheWallsOwnNormalVelocity) {
+  // A wall moving at u_w = (0.3, 0.5) under fluid moving with it along y at 0.5 and sliding at
+  // 1.0 along x: relative to the wall the fluid only slides, so v_w = v~.
+  WallSums s;
+  s.w = 2.0;
+  s.vx = 2.0 * 1.0;
+  s.vy = 2.0 * 0.5;
+  s.rx = 0.0;
+  s.ry = -3.0;  // the fluid above the wall
+  const Vec2 v = free_slip_velocity(s, Vec2(0.3, 0.5));
+  EXPECT_NEAR(v.x(), 1.0, 1e-12);
+  EXPECT_NEAR(v.y(), 0.5, 1e-12);
+  // Fluid 0.4 faster than the wall along the normal: seen 0.4 slower than the wall.
+  s.vy = 2.0 * 0.9;
+  EXPECT_NEAR(free_slip_velocity(s, Vec2(0.3, 0.5)).y(), 0.1, 1e-12);
+}
+
 }  // namespace
 }  // namespace tf::sph
