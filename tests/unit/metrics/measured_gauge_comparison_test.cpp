@@ -44,10 +44,7 @@ TEST(MeasuredGaugeComparison, NrmseOfAScaledRunIsEpsTimesTheRecordsRmsOverItsMax
   // run = (1 + eps) lab: RMS(run - lab) = eps RMS(lab); for one sech^2 crest well inside the
   // window, int sech^4(u) du = 4/3, so RMS(lab)^2 = A^2 (4/3) tau / T over a window of length T.
   const double A = 0.02, tc = 275.0, tau = 0.4, eps = -0.1;
-  const auto crest = [=](double t) {
-    const double s = 1.0 / std::cosh((t - tc) / tau);
-    return A * s * s;
-  };
+  const auto crest = testing::sech2_pulse(A, tc, tau);
   const auto lab = sample(crest, 265.05, 295.0, 20.0);
   const auto run = sample([&](double t) { return (1 + eps) * crest(t); }, 258.0, 285.0, 20.0);
   const EventGaugeMetrics m = compare_measured_gauge({run.t, run.v}, {lab.t, lab.v}, "G6", 17.22);

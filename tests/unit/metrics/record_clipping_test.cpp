@@ -14,13 +14,8 @@ namespace {
 
 using testing::sample;
 
-// A solitary-wave record A sech^2((t - tc) / tau) at 20 Hz, as a lab gauge samples it.
-std::function<double(double)> crest(double A, double tc, double tau) {
-  return [=](double t) {
-    const double s = 1.0 / std::cosh((t - tc) / tau);
-    return A * s * s;
-  };
-}
+// Solitary-wave records A sech^2((t - tc) / tau), sampled at 20 Hz as the lab gauges are.
+const auto crest = testing::sech2_pulse;
 
 TEST(RecordClipping, AGaugeSaturatedBelowTheCrestIsClipped) {
   // Case B's G10: a 9 cm crest (tau 0.15 s) held at 5.3 cm, the gauge's top.

@@ -11,13 +11,7 @@ namespace {
 
 using testing::sample;
 
-// H sech^2((t - tc) / tau): its half-height crossings are at tc -+ acosh(sqrt 2) tau.
-std::function<double(double)> pulse(double H, double tc, double tau) {
-  return [=](double t) {
-    const double s = 1.0 / std::cosh((t - tc) / tau);
-    return H * s * s;
-  };
-}
+const auto pulse = testing::sech2_pulse;
 
 TEST(SignalExtrema, ParabolaTopBetweenSamplesIsExact) {
   // 2 - 3 (t - 1.2345)^2 sampled at 20 Hz: the parabola through three samples is the signal.

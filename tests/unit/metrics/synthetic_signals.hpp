@@ -28,4 +28,13 @@ inline std::function<double(double)> wave(double H, double T, double shift, doub
   return [=](double t) { return H / 2 * std::cos(w * (t - shift)) + a2 * std::cos(2 * w * (t - shift)); };
 }
 
+// H sech^2((t - tc) / tau): a solitary wave's record at a gauge; its half-height crossings are
+// at tc -+ acosh(sqrt 2) tau.
+inline std::function<double(double)> sech2_pulse(double H, double tc, double tau) {
+  return [=](double t) {
+    const double s = 1.0 / std::cosh((t - tc) / tau);
+    return H * s * s;
+  };
+}
+
 }  // namespace tf::testing
