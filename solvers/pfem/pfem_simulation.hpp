@@ -84,10 +84,10 @@ public:
   // Free-surface elevation above still water at x: the highest crossing of the vertical line
   // with a free-surface edge (the bed's elevation where the line meets none).
   double surface_elevation(double x) const;
-  // Run-up on the right wall above still water: the highest fluid node of the mesh within 1.5 h
-  // of the wall (a free-surface node: nodes move with the water); the bed's elevation at the wall
-  // when none is there. Wall nodes do not count: one joins the mesh up to a spacing above the
-  // water it touches.
+  // Run-up on the right wall above still water: the highest fluid node of the mesh within
+  // kRunupBandSpacings (1.5) h of the wall (a free-surface node: nodes move with the water); the
+  // bed's elevation at the wall when none is there. Wall nodes do not count: one joins the mesh
+  // up to a spacing above the water it touches.
   double runup_elevation() const;
   // Pressure at the probe point by linear interpolation in the triangle holding it (0 when no
   // triangle is within a spacing of it: dry).

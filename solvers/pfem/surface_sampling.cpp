@@ -24,7 +24,7 @@ double PfemSimulation::runup_elevation() const {
   const Flume& f = scene_.flume;
   double top = -INFINITY;
   for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (!wall_[i] && mesh_.in_mesh[i] && f.x_end() - nodes_.x[i].x() < 1.5 * h_) top = std::max(top, nodes_.x[i].y());
+    if (!wall_[i] && mesh_.in_mesh[i] && f.x_end() - nodes_.x[i].x() < kRunupBandSpacings * h_) top = std::max(top, nodes_.x[i].y());
   if (!std::isfinite(top)) top = f.bed_y(f.x_end());
   return top - f.still_water_level;
 }

@@ -68,7 +68,7 @@ double SphSimulation::runup_elevation() const {
   const double dx = numerics_.dx;
   double top = -INFINITY;
   for (std::size_t i = 0; i < fluid_.size(); ++i)
-    if (f.x_end() - fluid_.x[i] < 1.5 * dx) top = std::max(top, fluid_.y[i] + 0.5 * dx);
+    if (f.x_end() - fluid_.x[i] < kRunupBandSpacings * dx) top = std::max(top, fluid_.y[i] + 0.5 * dx);
   if (!std::isfinite(top)) top = f.bed_y(f.x_end());
   return top - f.still_water_level;
 }

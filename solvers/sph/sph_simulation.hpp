@@ -62,8 +62,9 @@ public:
   // Free-surface elevation above still water at x (gauges.cpp).
   double surface_elevation(double x) const;
   // Run-up on the right wall above still water (gauges.cpp): the highest fluid particle within
-  // 1.5 dx of the wall plus dx/2 (the top of its lattice cell, where the fluid fraction of a flat
-  // surface falls to 1/2); the bed's elevation at the wall when none is there.
+  // kRunupBandSpacings (1.5) dx of the wall plus dx/2 (the top of its lattice cell, where the
+  // fluid fraction of a flat surface falls to 1/2); the bed's elevation at the wall when none is
+  // there.
   double runup_elevation() const;
   // Pressure at a probe point on its face (probes.cpp), Pa.
   double probe_pressure(const PressureProbe& probe) const;

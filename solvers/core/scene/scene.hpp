@@ -56,6 +56,9 @@ struct Gauge {
   bool on_right_wall = false;
 };
 
+// A run-up gauge takes the water within this many spacings of the wall (both solvers).
+inline constexpr double kRunupBandSpacings = 1.5;
+
 // A pressure probe sits on a named solid face: "<obstacle>.<face>", "bottom", "right_wall" or
 // "paddle".
 struct PressureProbe {
