@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sph/cell_grid.hpp"
+#include "sph/moment_matrix.hpp"
 #include "sph/particles.hpp"
 
 namespace tf::sph {
@@ -43,33 +44,23 @@ struct AntuonoDiffusion {
 };
 
 // <grad rho>^L_a = L_a sum_b (rho_b - rho_a) grad_a W_ab V_b with the renormalisation matrix
-// L_a = [sum_b (x_b - x_a) (x) grad_a W_ab V_b]^-1 (Randles & Libersky 1996; Antuono et al. 2012);
-// zero where the matrix is near singular (isolated particles).
+// L_a = M_a^-1 (moment_matrix.hpp; Randles & Libersky 1996; Antuono et al. 2012), V_b = m_b / rho_b
+// as evaluate_rates sets it; zero where the matrix is near singular (isolated particles).
 template <class Kernel>
 void compute_renormalised_gradients(const FluidParticles& f, const CellGrid& grid, const Kernel& K,
                                     std::vector<double>& gx, std::vector<double>& gy) {
   const std::size_t n = f.size();
   gx.assign(n, 0.0);
   gy.assign(n, 0.0);
-  const double s2 = K.support() * K.support();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    const double xa = f.x[a], ya = f.y[a], rhoa = f.rho[a];
-    const int cx = grid.cell_x(xa), cy = grid.cell_y(ya);
+    const double rhoa = f.rho[a];
     double mxx = 0, mxy = 0, myy = 0, bx = 0, by = 0;
-    for (int row = -grid.reach(); row <= grid.reach(); ++row) {
-      const IndexRange range = grid.row(cx, cy, row);
-      for (std::uint32_t b = range.begin; b < range.end; ++b) {
-        const double rx = xa - f.x[b], ry = ya - f.y[b], r2 = rx * rx + ry * ry;
-        if (r2 >= s2 || r2 == 0.0) continue;
-        const double FV = K.F(std::sqrt(r2)) * f.m[b] / f.rho[b];
-        mxx -= FV * rx * rx;
-        mxy -= FV * rx * ry;
-        myy -= FV * ry * ry;
-        bx += (f.rho[b] - rhoa) * FV * rx;
-        by += (f.rho[b] - rhoa) * FV * ry;
-      }
-    }
+    detail::add_moment_sums(f.x[a], f.y[a], grid, f.x.data(), f.y.data(), f.V.data(), K, mxx, mxy, myy,
+                            [&](std::uint32_t b, double FV, double rx, double ry) {
+                              bx += (f.rho[b] - rhoa) * FV * rx;
+                              by += (f.rho[b] - rhoa) * FV * ry;
+                            });
     const double det = mxx * myy - mxy * mxy;
     if (std::abs(det) < 1e-6 * (mxx * myy + 1e-300)) continue;
     gx[a] = (myy * bx - mxy * by) / det;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "sph/cell_grid.hpp"
+#include "sph/moment_matrix.hpp"
 #include "sph/particles.hpp"
 
 namespace tf::sph {
@@ -27,30 +28,6 @@ namespace tf::sph {
 struct CorrectionMatrices {
   std::vector<double> xx, xy, yy;
 };
-
-namespace detail {
-// Adds the neighbours in `grid` of (xa, ya) to M (as -sum F V r r^T); true if there was one.
-template <class Kernel>
-bool add_correction_sums(double xa, double ya, const CellGrid& grid, const double* x, const double* y,
-                         const double* V, const Kernel& K, double& mxx, double& mxy, double& myy) {
-  const double s2 = K.support() * K.support();
-  const int cx = grid.cell_x(xa), cy = grid.cell_y(ya);
-  bool any = false;
-  for (int row = -grid.reach(); row <= grid.reach(); ++row) {
-    const IndexRange range = grid.row(cx, cy, row);
-    for (std::uint32_t b = range.begin; b < range.end; ++b) {
-      const double rx = xa - x[b], ry = ya - y[b], r2 = rx * rx + ry * ry;
-      if (r2 >= s2 || r2 == 0.0) continue;
-      const double FV = K.F(std::sqrt(r2)) * V[b];
-      mxx -= FV * rx * rx;
-      mxy -= FV * rx * ry;
-      myy -= FV * ry * ry;
-      any = true;
-    }
-  }
-  return any;
-}
-}  // namespace detail
 
 template <class Kernel>
 void compute_correction_matrices(const FluidParticles& f, const CellGrid& fluid_grid, const WallParticles& w,
@@ -62,8 +39,8 @@ void compute_correction_matrices(const FluidParticles& f, const CellGrid& fluid_
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     double mxx = 0, mxy = 0, myy = 0;
-    detail::add_correction_sums(f.x[a], f.y[a], fluid_grid, f.x.data(), f.y.data(), f.V.data(), K, mxx, mxy, myy);
-    if (detail::add_correction_sums(f.x[a], f.y[a], wall_grid, w.x.data(), w.y.data(), w.V.data(), K, mxx, mxy, myy))
+    detail::add_moment_sums(f.x[a], f.y[a], fluid_grid, f.x.data(), f.y.data(), f.V.data(), K, mxx, mxy, myy);
+    if (detail::add_moment_sums(f.x[a], f.y[a], wall_grid, w.x.data(), w.y.data(), w.V.data(), K, mxx, mxy, myy))
       continue;  // a wall within the support: plain gradient
     const double lambda = 0.5 * (mxx + myy) - std::hypot(0.5 * (mxx - myy), mxy);
     const double weight = std::clamp((lambda - 0.55) / 0.25, 0.0, 1.0);

@@ -1,6 +1,8 @@
-// Kernel gradient correction (kernel_correction.hpp): inside a disordered block the corrected
-// gradient of a linear field is exact (the plain SPH gradient is not); at the free surface and
-// next to a wall the plain gradient is kept.
+// The two users of the kernel moment matrix (moment_matrix.hpp). Kernel gradient correction
+// (kernel_correction.hpp): inside a disordered block the corrected gradient of a linear field is
+// exact (the plain SPH gradient is not); at the free surface and next to a wall the plain
+// gradient is kept. Antuono's renormalised density gradient (density_diffusion.hpp): exact for a
+// linear density field inside the same block.
 #include <cmath>
 #include <random>
 #include <vector>
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "sph/cell_grid.hpp"
+#include "sph/density_diffusion.hpp"
 #include "sph/kernel_correction.hpp"
 #include "sph/kernels.hpp"
 #include "sph/particles.hpp"
@@ -139,6 +142,21 @@ TEST(KernelCorrection, KeepsThePlainGradientNextToAWall) {
   }
   EXPECT_GT(near_bed, 20);
   EXPECT_GT(corrected_above, 20);
+}
+
+TEST(RenormalisedDensityGradient, IsExactForALinearDensityInsideADisorderedBlock) {
+  Block b = disordered_block(0.2);
+  const Vec2 exact(3.0, -2.0);  // kg/m4
+  for (std::size_t a = 0; a < b.fluid.size(); ++a) b.fluid.rho[a] = rho0 + exact.x() * b.fluid.x[a] + exact.y() * b.fluid.y[a];
+  std::vector<double> gx, gy;
+  compute_renormalised_gradients(b.fluid, b.grid, WendlandC2(h), gx, gy);
+  int checked = 0;
+  for (std::size_t a = 0; a < b.fluid.size(); ++a) {
+    if (!interior(b.fluid, a)) continue;
+    ++checked;
+    EXPECT_LT((Vec2(gx[a], gy[a]) - exact).norm() / exact.norm(), 1e-9) << "particle " << a;
+  }
+  ASSERT_GT(checked, 100);
 }
 
 }  // namespace
