@@ -9,6 +9,8 @@
 // (the momentum solve of a step always uses Jacobi CG; linear_solver picks the pressure's)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -194,15 +196,23 @@ void BM_DamBreakStep(benchmark::State& state) {
   const double remesh = (c.remesh - before.remesh) / steps, assembly = (c.assembly - before.assembly) / steps,
                solve = (c.solve - before.solve) / steps;
   const double step_s = remesh + assembly + solve;
-  const auto t0 = std::chrono::steady_clock::now();
-  benchmark::DoNotOptimize(delaunay_triangles(sim.nodes().x));
-  const double triangulation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The denominator: the median of five triangulations of the step's nodes (one alone scattered
+  // by 20-30 % between runs).
+  std::array<double, 5> triangulations{};
+  for (double& t : triangulations) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(delaunay_triangles(sim.nodes().x));
+    t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  std::nth_element(triangulations.begin(), triangulations.begin() + 2, triangulations.end());
+  const double triangulation_s = triangulations[2];
   state.counters["nodes"] = static_cast<double>(sim.nodes().size());
   state.counters["node_steps_per_s"] = static_cast<double>(sim.nodes().size()) / step_s;
   state.counters["remesh_s"] = remesh;
   state.counters["assembly_s"] = assembly;
   state.counters["solve_s"] = solve;
   state.counters["iterations"] = static_cast<double>(sim.total_iterations() - iterations_before) / steps;
+  state.counters["triangulation_s"] = triangulation_s;
   state.counters["step_over_triangulation"] = step_s / triangulation_s;
   state.SetLabel(state.range(0) == 0 ? "cholmod" : "eigen_cg");
 }
