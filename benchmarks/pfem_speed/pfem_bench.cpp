@@ -21,6 +21,7 @@
 #include "pfem/alpha_filter.hpp"
 #include "pfem/delaunay.hpp"
 #include "pfem/fic_terms.hpp"
+#include "pfem/heap_policy.hpp"
 #include "pfem/linear_solver.hpp"
 #include "pfem/mesh_boundary.hpp"
 #include "pfem/nodes.hpp"
@@ -227,4 +228,12 @@ BENCHMARK(BM_DamBreakStep)->Args({0, 100})->Args({1, 100})->Args({0, 45})->Itera
 }  // namespace
 }  // namespace tf::pfem
 
-BENCHMARK_MAIN();
+// As in `twinflume run`: freed heap memory stays in the process (pfem/heap_policy.hpp).
+int main(int argc, char** argv) {
+  tf::pfem::keep_freed_heap_memory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

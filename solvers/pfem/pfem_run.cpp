@@ -16,6 +16,7 @@
 #include "core/output/step_loop.hpp"
 #include "core/scene/scene.hpp"
 #include "core/waves/paddle_law.hpp"
+#include "pfem/heap_policy.hpp"
 #include "pfem/pfem_simulation.hpp"
 
 namespace tf {
@@ -61,6 +62,7 @@ RunCounters counters_of(const pfem::PfemSimulation& sim, double loop_wall_s) {
 
 int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads) {
   if (threads > 0) omp_set_num_threads(threads);
+  pfem::keep_freed_heap_memory();
   const int used_threads = omp_get_max_threads();
   std::unique_ptr<PaddleLaw> paddle = make_moving_paddle_law(scene);
   pfem::PfemSimulation sim(scene, std::move(paddle), used_threads);
