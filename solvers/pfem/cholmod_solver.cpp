@@ -1,6 +1,8 @@
 // CHOLMOD (SuiteSparse) supernodal Cholesky: the only file of ours that includes cholmod.h.
-// The matrix is passed without copy as a symmetric matrix whose lower triangle is read
-// (stype = -1); the analysis (AMD ordering) is kept until the pattern changes.
+// The matrix (both triangles stored) is passed without copy as a symmetric matrix whose upper
+// triangle is read (stype = 1): with a fill-reducing permutation CHOLMOD's supernodal
+// factorisation then forms P A P' with one transpose, where the lower triangle costs two. The
+// analysis (AMD ordering) is kept until the pattern changes.
 //
 // Debian 12's CHOLMOD (SuiteSparse 5.12) opens OpenMP regions in its supernodal factorisation
 // with num_threads(4), a constant of its build, whatever the program's thread count: on 2 cores
@@ -85,7 +87,7 @@ private:
     s.p = const_cast<int*>(A.outerIndexPtr());
     s.i = const_cast<int*>(A.innerIndexPtr());
     s.x = const_cast<double*>(A.valuePtr());
-    s.stype = -1;
+    s.stype = 1;
     s.itype = CHOLMOD_INT;
     s.xtype = CHOLMOD_REAL;
     s.dtype = CHOLMOD_DOUBLE;
