@@ -52,15 +52,30 @@ FluidMesh build_fluid_mesh(std::vector<Triangle> triangles, std::span<const std:
 }
 
 std::vector<std::uint64_t> sorted_edges(const std::vector<Triangle>& triangles, std::span<const std::int32_t> index) {
+  // Bucketed by the lower node (a counting sort), each bucket of a few upper nodes sorted alone:
+  // linear in the edges, where one sort of every key was a tenth of a 1e5-node remesh.
+  const std::int32_t top = index.empty() ? -1 : *std::max_element(index.begin(), index.end());
+  std::vector<int> start(static_cast<std::size_t>(top) + 2, 0);
+  const auto each_edge = [&](const auto& visit) {
+    for (const Triangle& t : triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t a = index[t[k]], b = index[t[(k + 1) % 3]];
+        if (a >= 0 && b >= 0) visit(std::min(a, b), std::max(a, b));
+      }
+  };
+  each_edge([&](std::int32_t lo, std::int32_t) { ++start[lo + 1]; });
+  for (std::size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
+  std::vector<std::int32_t> upper(static_cast<std::size_t>(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  each_edge([&](std::int32_t lo, std::int32_t hi) { upper[fill[lo]++] = hi; });
   std::vector<std::uint64_t> keys;
-  keys.reserve(3 * triangles.size());
-  for (const Triangle& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::int32_t a = index[t[k]], b = index[t[(k + 1) % 3]];
-      if (a >= 0 && b >= 0) keys.push_back(edge_key(a, b));
-    }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  keys.reserve(upper.size() / 2 + 1);
+  for (std::size_t a = 0; a + 1 < start.size(); ++a) {
+    const auto first = upper.begin() + start[a], last = upper.begin() + start[a + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it)
+      if (it == first || *it != *(it - 1)) keys.push_back(edge_key(static_cast<std::int32_t>(a), *it));
+  }
   return keys;
 }
 

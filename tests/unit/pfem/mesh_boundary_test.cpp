@@ -54,5 +54,15 @@ TEST(MeshBoundary, IsolatedNodeIsInNoTriangle) {
   for (int k = 0; k < 4; ++k) EXPECT_TRUE(m.free_surface[k]);
 }
 
+TEST(MeshBoundary, SortedEdgesRenumberedAndEachOnce) {
+  // Two triangles sharing the edge (1, 2); node 3 removed, the others renumbered 0 -> 4, 1 -> 0,
+  // 2 -> 2, 4 -> 1.
+  const std::vector<Triangle> triangles{{0, 1, 2}, {2, 1, 3}, {2, 4, 1}};
+  const std::vector<std::int32_t> index{4, 0, 2, -1, 1};
+  const std::vector<std::uint64_t> expected{edge_key(0, 1), edge_key(0, 2), edge_key(0, 4), edge_key(1, 2),
+                                            edge_key(2, 4)};
+  EXPECT_EQ(sorted_edges(triangles, index), expected);
+}
+
 }  // namespace
 }  // namespace tf::pfem
