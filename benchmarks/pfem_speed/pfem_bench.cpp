@@ -1,12 +1,11 @@
 // PFEM speed (issue 4): the pieces of a step at 1e4 and 1e5 nodes (a tank of still water whose
 // dx gives the node count): Delaunay triangulation alone, triangulation + alpha filter +
-// boundary detection, assembly of the momentum and continuity systems, and each linear solve
-// (factorisation + solve) with CHOLMOD and with Eigen's preconditioned CG; and whole steps of
+// boundary detection, assembly of an iteration (momentum terms and diagonal, continuity system),
+// the pressure solve (factorisation + solve) with CHOLMOD and with Eigen's preconditioned CG; and whole steps of
 // the dam-break benchmark scene (benchmarks/dam_break/dam_break.toml, dx = 0.01 m) against one
 // triangulation of the same nodes.
 //
 //   pfem_bench --benchmark_counters_tabular=true
-// (the momentum solve of a step always uses Jacobi CG; linear_solver picks the pressure's)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -49,7 +48,7 @@ struct Problem {
   std::vector<P1Triangle> geo;
   std::vector<double> h_e;
   Cliques around, patches;
-  SparsePattern momentum_pattern, pressure_pattern;
+  SparsePattern pressure_pattern;
   double h = 0, dt = 1e-3;
   FluidConstants fluid;
 };
@@ -72,7 +71,6 @@ std::unique_ptr<Problem> make_problem(double n) {
   for (std::size_t i = 0; i < p->nodes.size(); ++i) free_velocity[i] = !p->wall[i] && p->mesh.in_mesh[i];
   p->around = node_triangles(p->mesh.triangles, p->nodes.size());
   p->patches = node_patches(p->mesh.triangles, p->around, free_velocity);
-  p->momentum_pattern = SparsePattern(p->mesh.triangles, p->around);
   p->pressure_pattern = SparsePattern(p->mesh.triangles, p->around, p->patches);
   return p;
 }
@@ -82,7 +80,8 @@ std::array<T, 3> gather(const std::vector<T>& f, const Triangle& t) {
   return {f[t[0]], f[t[1]], f[t[2]]};
 }
 
-SparseMatrix momentum_matrix(const Problem& p) {
+// The momentum's part of an iteration: element terms and the diagonal a step divides by.
+std::vector<double> momentum_diagonal(const Problem& p) {
   std::vector<LocalMatrix> local(p.geo.size());
   std::array<Vec2, 3> rhs;
   for (std::size_t e = 0; e < p.geo.size(); ++e) {
@@ -90,14 +89,7 @@ SparseMatrix momentum_matrix(const Problem& p) {
     momentum_terms(p.geo[e], {gather(p.nodes.v, t), gather(p.nodes.a, t), p.dt}, gather(p.nodes.p, t), p.fluid, local[e],
                    rhs);
   }
-  SparseMatrix A = p.momentum_pattern.zero_matrix();
-  p.momentum_pattern.scatter(local, A);
-  // Wall nodes and nodes out of the mesh are Dirichlet rows, as in the step.
-  std::vector<std::uint8_t> fixed(p.nodes.size());
-  for (std::size_t i = 0; i < fixed.size(); ++i) fixed[i] = p.wall[i] || !p.mesh.in_mesh[i];
-  Eigen::MatrixXd B = Eigen::MatrixXd::Ones(A.rows(), 2), V = Eigen::MatrixXd::Zero(A.rows(), 2);
-  apply_dirichlet(A, B, fixed, V);
-  return A;
+  return assembled_diagonal(p.mesh.triangles, local, p.nodes.size());
 }
 
 SparseMatrix pressure_matrix(const Problem& p) {
@@ -145,45 +137,40 @@ void BM_TriangulationAlphaBoundary(benchmark::State& state) {
 void BM_Assembly(benchmark::State& state) {
   const auto p = make_problem(static_cast<double>(state.range(0)));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(momentum_matrix(*p));
+    benchmark::DoNotOptimize(momentum_diagonal(*p));
     benchmark::DoNotOptimize(pressure_matrix(*p));
   }
   state.counters["nodes"] = static_cast<double>(p->nodes.size());
 }
 
-// range(1): 0 momentum, 1 pressure; range(2): 0 CHOLMOD, 1 Eigen CG (incomplete Cholesky),
-// 2 Eigen CG (Jacobi).
-std::unique_ptr<SpdSolver> solver_of(std::int64_t k) {
-  if (k == 0) return make_cholmod_solver();
-  return k == 1 ? make_eigen_cg_solver() : make_jacobi_cg_solver();
-}
-
+// The pressure system; range(1): 0 CHOLMOD, 1 Eigen CG (incomplete Cholesky).
 void BM_Solve(benchmark::State& state) {
   const auto p = make_problem(static_cast<double>(state.range(0)));
-  const SparseMatrix A = state.range(1) == 0 ? momentum_matrix(*p) : pressure_matrix(*p);
-  auto solver = solver_of(state.range(2));
-  solver->analyze(A);
-  const Eigen::MatrixXd B = Eigen::MatrixXd::Ones(A.rows(), state.range(1) == 0 ? 2 : 1);
+  const SparseMatrix J = pressure_matrix(*p);
+  auto solver = state.range(1) == 0 ? make_cholmod_solver() : make_eigen_cg_solver();
+  solver->analyze(J);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Ones(J.rows(), 1);
   Eigen::MatrixXd X;
   for (auto _ : state) {
     X.setZero(B.rows(), B.cols());
-    solver->factorize(A);
+    solver->factorize(J);
     solver->solve(B, X);
     benchmark::DoNotOptimize(X.data());
   }
   state.counters["nodes"] = static_cast<double>(p->nodes.size());
-  state.counters["nonzeros"] = static_cast<double>(A.nonZeros());
-  static const char* names[] = {"cholmod", "eigen_cg", "jacobi_cg"};
-  state.SetLabel(std::string(state.range(1) == 0 ? "momentum " : "pressure ") + names[state.range(2)]);
+  state.counters["nonzeros"] = static_cast<double>(J.nonZeros());
+  state.SetLabel(state.range(1) == 0 ? "cholmod" : "eigen_cg");
 }
 
 // Whole steps of the dam-break benchmark scene from rest (range(1): dx in 0.1 mm; 100 is the
-// scene's 0.01 m, 2e4 nodes; 45 gives 1e5 nodes); counters: node-steps per second, the split of
+// scene's 0.01 m, 2e4 nodes; 45 gives 1e5 nodes; range(2): [pfem] factorisation_reuse, the
+// scene's own 4 or 0 for a factorisation every step); counters: node-steps per second, the split of
 // the step, iterations per step and the step time over one triangulation of the same nodes.
 void BM_DamBreakStep(benchmark::State& state) {
   Scene s = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) / "benchmarks/dam_break/dam_break.toml");
   s.dx = static_cast<double>(state.range(1)) * 1e-4;
   s.pfem.linear_solver = state.range(0) == 0 ? PfemLinearSolver::cholmod : PfemLinearSolver::eigen_cg;
+  s.pfem.factorisation_reuse = static_cast<int>(state.range(2));
   PfemSimulation sim(s, nullptr, 1);
   for (int k = 0; k < 3; ++k) sim.step();  // past the start-up
   const CostSplit before = sim.cost();
@@ -221,9 +208,14 @@ void BM_DamBreakStep(benchmark::State& state) {
 BENCHMARK(BM_Triangulation)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangulationAlphaBoundary)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Assembly)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Solve)->ArgsProduct({{10000, 100000}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Solve)->ArgsProduct({{10000, 100000}, {0}, {2}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DamBreakStep)->Args({0, 100})->Args({1, 100})->Args({0, 45})->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Solve)->ArgsProduct({{10000, 100000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DamBreakStep)
+    ->Args({0, 100, 0})
+    ->Args({1, 100, 0})
+    ->Args({0, 45, 0})
+    ->Args({0, 45, 4})
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tf::pfem

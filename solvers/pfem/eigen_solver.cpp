@@ -1,6 +1,5 @@
 // Eigen's preconditioned conjugate gradients (the matrices are symmetric positive definite),
-// warm-started from X: incomplete Cholesky with AMD ordering, or Jacobi (diagonal) for the
-// momentum matrix, whose diagonal dominates.
+// warm-started from X, with an incomplete-Cholesky preconditioner in AMD ordering.
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/OrderingMethods>
 
@@ -42,10 +41,6 @@ private:
 
 std::unique_ptr<SpdSolver> make_eigen_cg_solver(double tolerance) {
   return std::make_unique<EigenCgSolver<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>(tolerance);
-}
-
-std::unique_ptr<SpdSolver> make_jacobi_cg_solver(double tolerance) {
-  return std::make_unique<EigenCgSolver<Eigen::DiagonalPreconditioner<double>>>(tolerance);
 }
 
 }  // namespace tf::pfem

@@ -1,6 +1,6 @@
 #pragma once
 // Sparse symmetric positive definite solves behind one interface (PfemOptions::linear_solver
-// picks the pressure solver; the momentum matrix always goes to Jacobi CG):
+// picks the pressure solver; the momentum needs none, pfem_simulation.cpp):
 // CHOLMOD's supernodal Cholesky (cholmod_solver.cpp, the only file that includes cholmod.h) or
 // Eigen's conjugate gradients with an incomplete-Cholesky preconditioner (eigen_solver.cpp).
 #include <memory>
@@ -27,9 +27,6 @@ public:
 
 std::unique_ptr<SpdSolver> make_cholmod_solver();
 std::unique_ptr<SpdSolver> make_eigen_cg_solver(double relative_tolerance = 1e-10);
-// CG with a Jacobi preconditioner: for the momentum matrix rho M / dt + mu L, diagonal to
-// within mu dt / (rho h^2) (1e-5 for water), which it solves in a few iterations.
-std::unique_ptr<SpdSolver> make_jacobi_cg_solver(double relative_tolerance = 1e-10);
 std::unique_ptr<SpdSolver> make_spd_solver(PfemLinearSolver kind);
 
 }  // namespace tf::pfem

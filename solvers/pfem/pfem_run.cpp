@@ -49,6 +49,7 @@ RunCounters counters_of(const pfem::PfemSimulation& sim, double loop_wall_s) {
       c.steps > 0 ? static_cast<double>(sim.total_iterations()) / static_cast<double>(c.steps) : 0.0;
   c.extra["retries"] = sim.retries();
   c.extra["remeshes"] = sim.remeshes();
+  c.extra["factorisations"] = sim.factorisations();
   c.extra["remesh_s"] = sim.cost().remesh;
   c.extra["assembly_s"] = sim.cost().assembly;
   c.extra["solve_s"] = sim.cost().solve;

@@ -44,7 +44,6 @@ PfemSimulation::PfemSimulation(const Scene& scene, std::unique_ptr<PaddleLaw> pa
   fluid_.g = Vec2(0, -scene.fluid.gravity);
   alpha_.alpha = scene.pfem.alpha_shape;
   Eigen::setNbThreads(threads_);  // Eigen's sparse products follow the element loops
-  momentum_solver_ = make_jacobi_cg_solver();
   pressure_solver_ = make_spd_solver(scene.pfem.linear_solver);
   nodes_ = generate_nodes(scene, paddle_ ? paddle_->displacement(t_) : 0.0);
   place_walls(t_, nodes_);
@@ -87,11 +86,13 @@ void PfemSimulation::remesh() {
   const double area_old = first ? 0.0 : mesh_area(mesh_.triangles, nodes_.x);
   std::vector<std::uint64_t> previous_edges;
   std::optional<PreviousDomain> previous_domain;
+  bool renumbered = false;
   if (!first) {
     if (scene_.pfem.contact_gap > 0) previous_domain.emplace(mesh_.triangles, nodes_.x, h_, scene_.pfem.contact_gap * h_);
     const RegularisationCount count =
         regularise_nodes(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); });
     previous_edges = sorted_edges(mesh_.triangles, count.new_index);
+    renumbered = count.removed > 0 || count.inserted > 0;
   }
   const std::size_t n = nodes_.size();
   wall_.resize(n);
@@ -105,18 +106,25 @@ void PfemSimulation::remesh() {
     nodes_.surface[i] = !wall_[i] && (mesh_.free_surface[i] || !mesh_.in_mesh[i]);
     nodes_.wet[i] = wall_[i] && mesh_.in_mesh[i];
   }
-  std::vector<std::uint8_t> free_velocity(n);
-  for (std::size_t i = 0; i < n; ++i) free_velocity[i] = !wall_[i] && mesh_.in_mesh[i];
   around_ = node_triangles(mesh_.triangles, n);
-  patches_ = node_patches(mesh_.triangles, around_, free_velocity);
-  mesh_pattern_ = SparsePattern(mesh_.triangles, around_);
-  pressure_pattern_ = SparsePattern(mesh_.triangles, around_, patches_);
-  momentum_solver_->analyze(mesh_pattern_.zero_matrix());
-  pressure_solver_->analyze(pressure_pattern_.zero_matrix());
+  pressure_pattern_current_ = false;
+  if (first || renumbered) factor_age_ = -1;
   remesh_area_change_ = first ? 0.0 : mesh_area(mesh_.triangles, nodes_.x) - area_old;
   remesh_area_change_total_ += remesh_area_change_;
   x_remeshed_ = nodes_.x;
   ++remeshes_;
+}
+
+void PfemSimulation::prepare_pressure_system() {
+  if (pressure_pattern_current_) return;
+  Stopwatch watch(cost_.remesh);
+  const std::size_t n = nodes_.size();
+  std::vector<std::uint8_t> free_velocity(n);
+  for (std::size_t i = 0; i < n; ++i) free_velocity[i] = !wall_[i] && mesh_.in_mesh[i];
+  patches_ = node_patches(mesh_.triangles, around_, free_velocity);
+  pressure_pattern_ = SparsePattern(mesh_.triangles, around_, patches_);
+  pressure_solver_->analyze(pressure_pattern_.zero_matrix());
+  pressure_pattern_current_ = true;
 }
 
 bool PfemSimulation::mesh_needs_rebuild() const {
@@ -158,6 +166,7 @@ bool PfemSimulation::iterate(double dt) {
   std::vector<std::array<Vec2, 3>> rhs_v(ne);
   std::vector<std::array<double, 3>> rhs_p(ne);
   Eigen::MatrixXd dV(static_cast<Eigen::Index>(n), 2), dP(static_cast<Eigen::Index>(n), 1);
+  std::vector<double> momentum_diagonal;
   // Floors of ||v|| and ||p|| for water at rest: the step's gravity kick g dt and the
   // hydrostatic pressure of one spacing, per node.
   const double root_n = std::sqrt(static_cast<double>(n));
@@ -165,10 +174,19 @@ bool PfemSimulation::iterate(double dt) {
   const double p_floor = o.pressure_tolerance * root_n * fluid_.rho * scene_.fluid.gravity * h_;
   // Modified Newton on the residuals: the matrices are assembled and factorised at the first
   // iteration only; every iteration solves for the correction of its current residuals (zero
-  // at the fixed unknowns), so the fixed point is the same.
-  for (int it = 1; it <= o.max_iterations; ++it) {
+  // at the fixed unknowns), so the fixed point is the same. With factorisation_reuse the
+  // pressure system keeps an earlier step's factorisation while the nodes and the fixed
+  // pressures are those it was built with and dt is within a factor 2 of its dt (J is
+  // nearly linear in dt there; not so where the compressibility M / (K dt) takes over, as in a
+  // last sliver of a step), and is factorised afresh (max_iterations more) when that has not
+  // converged within kStaleIterations.
+  const bool reuse = factor_age_ >= 0 && factor_age_ <= o.factorisation_reuse && fixed_p == factor_fixed_p_ &&
+                     dt >= 0.5 * factor_dt_ && dt <= 2.0 * factor_dt_;
+  const int factorise_at = reuse ? kStaleIterations + 1 : 1;  // the iteration that factorises the pressure
+  for (int it = 1; it < factorise_at + o.max_iterations; ++it) {
     ++total_iterations_;
     const bool factorise = it == 1;
+    const bool factorise_pressure = it == factorise_at;
     Eigen::MatrixXd Rv = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 2);
     {
       Stopwatch watch(cost_.assembly);
@@ -195,18 +213,16 @@ bool PfemSimulation::iterate(double dt) {
       for (std::size_t i = 0; i < n; ++i)
         if (fixed_v[i]) Rv.row(static_cast<Eigen::Index>(i)).setZero();
     }
-    try {
+    {
+      // The momentum correction dv = Rv / diag(A): A = rho M / (theta dt) + mu L is diagonal to
+      // within mu theta dt / (rho h^2) (1e-5 for water), so each iteration is a Jacobi step of
+      // the momentum folded into the outer iterations, at the same fixed point.
       Stopwatch watch(cost_.solve);
-      if (factorise) {
-        SparseMatrix A = mesh_pattern_.zero_matrix();
-        mesh_pattern_.scatter(local, A);
-        fix_unknowns(A, fixed_v);
-        momentum_solver_->factorize(A);
+      if (factorise) momentum_diagonal = assembled_diagonal(mesh_.triangles, local, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto r = static_cast<Eigen::Index>(i);
+        dV.row(r) = fixed_v[i] ? Eigen::RowVector2d::Zero() : Eigen::RowVector2d(Rv.row(r) / momentum_diagonal[i]);
       }
-      dV.setZero();
-      momentum_solver_->solve(Rv, dV);
-    } catch (const std::runtime_error&) {
-      return false;
     }
     double dv2 = 0, v2 = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -235,7 +251,8 @@ bool PfemSimulation::iterate(double dt) {
         if (fixed_p[i]) R(static_cast<Eigen::Index>(i), 0) = 0;
     }
     try {
-      if (factorise) {
+      if (factorise_pressure) {
+        prepare_pressure_system();
         SparseMatrix J = pressure_pattern_.zero_matrix();
         {
           Stopwatch watch(cost_.assembly);
@@ -256,11 +273,17 @@ bool PfemSimulation::iterate(double dt) {
           fix_unknowns(J, fixed_p);
         }
         Stopwatch watch(cost_.solve);
+        factor_age_ = -1;
+        ++factorisations_;
         pressure_solver_->factorize(J);
+        factor_age_ = 0;
+        factor_fixed_p_ = fixed_p;
+        factor_dt_ = dt;
       }
       Stopwatch watch(cost_.solve);
       dP.setZero();
       pressure_solver_->solve(R, dP);
+      if (factor_dt_ != dt) dP *= factor_dt_ / dt;  // J = tau L + theta dt D M^-1 D^T + ...: about linear in dt
     } catch (const std::runtime_error&) {
       return false;
     }
@@ -293,6 +316,7 @@ std::optional<std::string> PfemSimulation::step() {
   bool retried = false;
   while (!iterate(dt)) {
     nodes_ = saved;
+    factor_age_ = -1;  // the retry factorises afresh
     ++retries_;
     retried = true;
     dt *= 0.5;
@@ -306,6 +330,7 @@ std::optional<std::string> PfemSimulation::step() {
   t_ += dt;
   dt_ = dt;
   ++steps_;
+  if (factor_age_ >= 0) ++factor_age_;
   dt_cap_ = retried ? dt : std::min(scene_.pfem.dt_max, 1.25 * dt_cap_);
   return check_guards();
 }

@@ -6,11 +6,13 @@
 //      (remesh = "on_quality": mesh_fitness.hpp, or a node that regularisation would remove);
 //   2. dt = min(dt_max, courant h / |v|max, time left);
 //   3. iterate (at least twice, at most max_iterations): momentum for v with p frozen (the
-//      theta rule in time, trapezoidal by default), node update x = x_n + dt/2 (v_n + v), a
+//      theta rule in time, trapezoidal by default; a Jacobi step on the momentum matrix's
+//      diagonal, which dominates it), node update x = x_n + dt/2 (v_n + v), a
 //      Newton step of continuity for p (fic_terms.hpp), until
 //      ||dv|| / ||v|| < velocity_tolerance and ||dp|| / ||p|| < pressure_tolerance (with floors
-//      for water at rest: g dt and rho g h per node); the matrices are factorised at the first
-//      iteration and reused (modified Newton on the residuals); a step that does not converge
+//      for water at rest: g dt and rho g h per node); the pressure matrix is factorised at the
+//      first iteration and reused (modified Newton on the residuals), with factorisation_reuse
+//      also by later steps while the nodes are unchanged; a step that does not converge
 //      is undone and retried with dt / 2, down to dt_floor; the converged step stores each
 //      node's acceleration for the next (isolated nodes: g; wall nodes: their law's);
 //   4. stability guards: NaN, a node out of the flume, the fluid area off its initial value by
@@ -75,6 +77,7 @@ public:
   long total_iterations() const { return total_iterations_; }
   long retries() const { return retries_; }
   long remeshes() const { return remeshes_; }  // including the initial mesh
+  long factorisations() const { return factorisations_; }  // of the pressure system
   double last_remesh_area_change() const { return remesh_area_change_; }
   // Sum of every remesh's area change since the start (the rest of the drift is the steps').
   double total_remesh_area_change() const { return remesh_area_change_total_; }
@@ -97,6 +100,7 @@ public:
 private:
   void remesh();
   bool mesh_needs_rebuild() const;
+  void prepare_pressure_system();  // patches_, pressure_pattern_ and its analysis, once per mesh
   bool iterate(double dt);  // true when converged
   void place_walls(double t, NodeSet& nodes) const;
   double choose_dt() const;
@@ -112,13 +116,18 @@ private:
   NodeSet nodes_;
   std::vector<std::uint8_t> wall_;
   FluidMesh mesh_;
-  SparsePattern mesh_pattern_, pressure_pattern_;  // momentum; continuity with the Schur blocks
+  SparsePattern pressure_pattern_;                 // continuity with the Schur blocks
   Cliques around_, patches_;                       // triangles of each node; free velocity nodes' patches
-  std::unique_ptr<SpdSolver> momentum_solver_, pressure_solver_;
+  bool pressure_pattern_current_ = false;          // patches_ and pressure_pattern_ are of mesh_
+  int factor_age_ = -1;                            // steps since the pressure factorisation; -1: none
+  std::vector<std::uint8_t> factor_fixed_p_;       // the fixed pressures it was built with
+  double factor_dt_ = 0;                           // and its dt
+  static constexpr int kStaleIterations = 6;       // iterations on an earlier step's factorisation
+  std::unique_ptr<SpdSolver> pressure_solver_;
   double t_ = 0, dt_ = 0, dt_cap_ = 0, area0_ = 0, remesh_area_change_ = 0,
          remesh_area_change_total_ = 0;
   std::vector<Vec2> x_remeshed_;  // node positions at the last remesh
-  long steps_ = 0, total_iterations_ = 0, retries_ = 0, remeshes_ = 0;
+  long steps_ = 0, total_iterations_ = 0, retries_ = 0, remeshes_ = 0, factorisations_ = 0;
   int last_iterations_ = 0;
   int threads_ = 1;
   CostSplit cost_;

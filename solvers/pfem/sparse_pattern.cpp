@@ -111,6 +111,15 @@ void SparsePattern::scatter_extra(std::span<const double> local, SparseMatrix& A
   for (std::size_t k = 0; k < extra_slots_.size(); ++k) values[extra_slots_[k]] += local[k];
 }
 
+std::vector<double> assembled_diagonal(const std::vector<Triangle>& triangles, const std::vector<LocalMatrix>& local,
+                                       std::size_t n) {
+  if (local.size() != triangles.size()) throw std::invalid_argument("assembled_diagonal: one local matrix per triangle expected");
+  std::vector<double> d(n, 0.0);
+  for (std::size_t e = 0; e < triangles.size(); ++e)
+    for (int k = 0; k < 3; ++k) d[triangles[e][k]] += local[e][4 * k];
+  return d;
+}
+
 void fix_unknowns(SparseMatrix& A, const std::vector<std::uint8_t>& fixed) {
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();

@@ -57,6 +57,10 @@ private:
   std::size_t n_ = 0;
 };
 
+// The diagonal of the matrix the local matrices assemble to (local[e] of triangle e), n nodes.
+std::vector<double> assembled_diagonal(const std::vector<Triangle>& triangles, const std::vector<LocalMatrix>& local,
+                                       std::size_t n);
+
 // The rows and columns of the fixed unknowns become those of the identity: the Dirichlet
 // conditions of a correction that is zero at them (A stays symmetric).
 void fix_unknowns(SparseMatrix& A, const std::vector<std::uint8_t>& fixed);

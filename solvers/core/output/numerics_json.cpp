@@ -38,6 +38,7 @@ nlohmann::json to_json(const PfemOptions& o) {
       {"remesh_displacement", o.remesh_displacement},
       {"linear_solver", to_string(o.linear_solver)},
       {"max_area_drift", o.max_area_drift},
+      {"factorisation_reuse", o.factorisation_reuse},
       {"contact_gap", o.contact_gap},
   };
 }

@@ -32,6 +32,7 @@ PfemOptions parse_pfem_options(TomlTable& t) {
     t.fail("remesh_displacement", "expected a fraction of the node spacing, above 0 and at most 1");
   o.linear_solver = read_choice(t, "linear_solver", kSolvers, o.linear_solver);
   o.max_area_drift = t.positive_or("max_area_drift", o.max_area_drift);
+  o.factorisation_reuse = static_cast<int>(t.integer_or("factorisation_reuse", o.factorisation_reuse, 0, 100));
   o.contact_gap = t.non_negative_or("contact_gap", o.contact_gap);
   if (o.contact_gap > 1.0) t.fail("contact_gap", "expected a fraction of the node spacing from 0 (off) to 1");
   t.finish();

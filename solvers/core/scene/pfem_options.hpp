@@ -26,6 +26,8 @@ struct PfemOptions {
                                       // spacings since the last remesh
   PfemLinearSolver linear_solver = PfemLinearSolver::cholmod;  // the pressure system's solver
   double max_area_drift = 0.05;       // relative fluid-area change: above this, unstable
+  int factorisation_reuse = 4;        // > 0: the pressure factorisation serves up to this many
+                                      // later steps while the nodes are unchanged; 0: every step
   double contact_gap = 0;             // > 0: new triangles reach at most this many spacings
                                       // outside the previous mesh (alpha_filter.hpp); 0: off
 };

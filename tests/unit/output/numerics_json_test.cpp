@@ -113,9 +113,10 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   o.remesh_displacement = 0.1;
   o.linear_solver = PfemLinearSolver::eigen_cg;
   o.max_area_drift = 0.02;
+  o.factorisation_reuse = 4;
   o.contact_gap = 0.1;
   const json j = to_json(o);
-  EXPECT_EQ(j.size(), 14u);
+  EXPECT_EQ(j.size(), 15u);
   EXPECT_EQ(j["remesh"], "on_quality");
   EXPECT_EQ(j["linear_solver"], "eigen_cg");
   EXPECT_TRUE(j["max_iterations"].is_number_integer());
@@ -129,6 +130,7 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   EXPECT_EQ(r.courant, o.courant);
   EXPECT_EQ(r.dt_max, o.dt_max);
   EXPECT_EQ(r.dt_floor, o.dt_floor);
+  EXPECT_EQ(r.factorisation_reuse, o.factorisation_reuse);
   EXPECT_EQ(r.contact_gap, o.contact_gap);
   EXPECT_EQ(r.theta, o.theta);
   EXPECT_EQ(r.remesh, o.remesh);

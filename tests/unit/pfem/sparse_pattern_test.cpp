@@ -64,6 +64,19 @@ TEST(SparsePattern, MatchesEigenTripletAssembly) {
   }
 }
 
+TEST(SparsePattern, AssembledDiagonalIsTheScatteredMatrixDiagonal) {
+  const Mesh m = lattice_mesh();
+  const SparsePattern pattern(m.triangles, m.around);
+  std::vector<LocalMatrix> local(m.triangles.size());
+  for (std::size_t e = 0; e < m.triangles.size(); ++e)
+    for (int k = 0; k < 9; ++k) local[e][k] = 1.0 + 0.5 * static_cast<double>(e) + 0.1 * k;
+  SparseMatrix A = pattern.zero_matrix();
+  pattern.scatter(local, A);
+  const std::vector<double> d = assembled_diagonal(m.triangles, local, m.x.size());
+  ASSERT_EQ(d.size(), m.x.size());
+  for (int i = 0; i < A.rows(); ++i) EXPECT_DOUBLE_EQ(d[static_cast<std::size_t>(i)], A.coeff(i, i)) << i;
+}
+
 TEST(SparsePattern, EveryColumnSortedWithItsDiagonal) {
   const Mesh m = lattice_mesh();
   const SparseMatrix A = SparsePattern(m.triangles, m.around).zero_matrix();
