@@ -163,8 +163,8 @@ void BM_Solve(benchmark::State& state) {
 }
 
 // Whole steps of the dam-break benchmark scene from rest (range(1): dx in 0.1 mm; 100 is the
-// scene's 0.01 m, 2e4 nodes; 45 gives 1e5 nodes; range(2): [pfem] factorisation_reuse, the
-// scene's own 4 or 0 for a factorisation every step); counters: node-steps per second, the split of
+// scene's 0.01 m, 2e4 nodes; 45 gives 1e5 nodes; range(2): [pfem] factorisation_reuse, 4 (the
+// solver's default) or 0 (a factorisation every step, as the scene keeps); counters: node-steps per second, the split of
 // the step, iterations per step and the step time over one triangulation of the same nodes.
 void BM_DamBreakStep(benchmark::State& state) {
   Scene s = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) / "benchmarks/dam_break/dam_break.toml");
