@@ -273,9 +273,8 @@ bool PfemSimulation::iterate(double dt) {
           fix_unknowns(J, fixed_p);
         }
         Stopwatch watch(cost_.solve);
-        factor_age_ = -1;
         ++factorisations_;
-        pressure_solver_->factorize(J);
+        pressure_solver_->factorize(J);  // a throw fails the step, and step() drops the factorisation
         factor_age_ = 0;
         factor_fixed_p_ = fixed_p;
         factor_dt_ = dt;
