@@ -22,7 +22,7 @@ twinflume_unit_tests(reference)
 twinflume_unit_tests(waves)
 twinflume_unit_tests(output hdf5::hdf5)  # snapshot_writer_test reads the file back
 twinflume_unit_tests(sph twinflume_core)
-twinflume_unit_tests(pfem twinflume_core)
+twinflume_unit_tests(pfem twinflume_core OpenMP::OpenMP_CXX)  # inline_openmp_regions_test opens regions
 twinflume_unit_tests(metrics)
 twinflume_unit_tests(runner)
 

@@ -7,29 +7,18 @@
 // Debian 12's CHOLMOD (SuiteSparse 5.12) opens OpenMP regions in its supernodal factorisation
 // with num_threads(4), a constant of its build, whatever the program's thread count: on 2 cores
 // those forks cost more than the work (the 1e5-node pressure factorisation took 3.9 s of wall
-// clock for 0.8 s of CPU). Its calls therefore run with no active OpenMP level, serially; the
-// dense kernels go to the BLAS (Debian's libopenblas0-serial, see README).
+// clock for 0.8 s of CPU). Its calls therefore run their regions inline on the calling thread
+// (InlineOpenMpRegions); the dense kernels go to the BLAS (Debian's libopenblas0-serial, see
+// README).
 #include <cholmod.h>
-#include <omp.h>
 
 #include <stdexcept>
 
+#include "pfem/inline_openmp_regions.hpp"
 #include "pfem/linear_solver.hpp"
 
 namespace tf::pfem {
 namespace {
-
-// Serialises the OpenMP regions opened while it lives, on this thread (max-active-levels 0).
-class SerialOpenMp {
-public:
-  SerialOpenMp() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-  ~SerialOpenMp() { omp_set_max_active_levels(levels_); }
-  SerialOpenMp(const SerialOpenMp&) = delete;
-  SerialOpenMp& operator=(const SerialOpenMp&) = delete;
-
-private:
-  int levels_;
-};
 
 class CholmodSolver final : public SpdSolver {
 public:
@@ -47,7 +36,7 @@ public:
   CholmodSolver& operator=(const CholmodSolver&) = delete;
 
   void analyze(const SparseMatrix& A) override {
-    const SerialOpenMp serial;
+    const InlineOpenMpRegions inline_regions;
     if (factor_) cholmod_free_factor(&factor_, &common_);
     cholmod_sparse view = view_of(A);
     factor_ = cholmod_analyze(&view, &common_);
@@ -56,14 +45,14 @@ public:
 
   void factorize(const SparseMatrix& A) override {
     if (!factor_) analyze(A);
-    const SerialOpenMp serial;
+    const InlineOpenMpRegions inline_regions;
     cholmod_sparse view = view_of(A);
     cholmod_factorize(&view, factor_, &common_);
     if (common_.status != CHOLMOD_OK || factor_->minor < factor_->n) throw std::runtime_error("CHOLMOD: matrix not positive definite");
   }
 
   void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) override {
-    const SerialOpenMp serial;
+    const InlineOpenMpRegions inline_regions;
     cholmod_dense b{};
     b.nrow = static_cast<size_t>(B.rows());
     b.ncol = static_cast<size_t>(B.cols());
