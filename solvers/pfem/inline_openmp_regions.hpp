@@ -11,8 +11,8 @@
 //
 // How: a `#pragma omp parallel` compiles (GCC) to a call of GOMP_parallel(fn, data, ...), which
 // this file defines: inside a guard it calls fn(data); otherwise it forwards to libgomp's. The
-// regions' worksharing loops then bind to the initial team of one (OpenMP 5.2, 2.1: orphaned
-// constructs), so omp_get_num_threads() is 1 and a loop runs all its iterations. As a second
+// regions' worksharing loops are then orphaned constructs, which bind to the initial task's team
+// of one, so omp_get_num_threads() is 1 and a loop runs all its iterations. As a second
 // line the guard also sets max-active-levels to 0, so a region that still reaches libgomp is
 // serialised rather than forked.
 namespace tf::pfem {
