@@ -162,6 +162,28 @@ void BM_Solve(benchmark::State& state) {
   state.SetLabel(state.range(1) == 0 ? "cholmod" : "eigen_cg");
 }
 
+// What a remesh costs the pressure system before any value: the node patches of the Schur
+// complement, the sparsity pattern with its assembly slots, and CHOLMOD's symbolic analysis.
+void BM_PressurePattern(benchmark::State& state) {
+  const auto p = make_problem(static_cast<double>(state.range(0)));
+  std::vector<std::uint8_t> free_velocity(p->nodes.size());
+  for (std::size_t i = 0; i < p->nodes.size(); ++i) free_velocity[i] = !p->wall[i] && p->mesh.in_mesh[i];
+  auto solver = make_cholmod_solver();
+  double pattern_s = 0, analysis_s = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const Cliques patches = node_patches(p->mesh.triangles, p->around, free_velocity);
+    const SparsePattern pattern(p->mesh.triangles, p->around, patches);
+    const auto built = std::chrono::steady_clock::now();
+    solver->analyze(pattern.zero_matrix());
+    pattern_s += std::chrono::duration<double>(built - start).count();
+    analysis_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
+  }
+  state.counters["nodes"] = static_cast<double>(p->nodes.size());
+  state.counters["pattern_s"] = pattern_s / static_cast<double>(state.iterations());
+  state.counters["analysis_s"] = analysis_s / static_cast<double>(state.iterations());
+}
+
 // Whole steps of the dam-break benchmark scene (range(1): dx in 0.1 mm; 100 is the scene's
 // 0.01 m, 2e4 nodes; 45 gives 1e5 nodes; range(2): [pfem] factorisation_reuse, 4 (the solver's
 // default) or 0 (a factorisation every step, as the scene keeps); range(3): the scene time in ms
@@ -221,6 +243,7 @@ BENCHMARK(BM_Triangulation)->Arg(10000)->Arg(100000)->Unit(benchmark::kMilliseco
 BENCHMARK(BM_TriangulationAlphaBoundary)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Assembly)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Solve)->ArgsProduct({{10000, 100000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PressurePattern)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DamBreakStep)
     ->Args({0, 100, 0, 0})
     ->Args({1, 100, 0, 0})

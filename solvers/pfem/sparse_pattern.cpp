@@ -22,6 +22,27 @@ Cliques holders(std::size_t n, std::size_t count, const NodesOf& nodes_of) {
   return h;
 }
 
+// Distinct nodes into list[0 ..): list[length] = i, kept (length + 1) unless seen[i] == mark
+// already, and seen[i] = mark. Branch-free, as the test is unpredictable (about one node in
+// three is new); list must hold every node offered.
+class DistinctNodes {
+public:
+  DistinctNodes(std::vector<std::int32_t>& list, std::vector<std::int32_t>& seen, std::int32_t mark, std::size_t length)
+      : list_(list), seen_(seen), mark_(mark), length_(length) {}
+  void add(std::int32_t i) {
+    list_[length_] = i;
+    length_ += static_cast<std::size_t>(seen_[i] != mark_);
+    seen_[i] = mark_;
+  }
+  std::size_t length() const { return length_; }
+
+private:
+  std::vector<std::int32_t>& list_;
+  std::vector<std::int32_t>& seen_;
+  std::int32_t mark_;
+  std::size_t length_;
+};
+
 }  // namespace
 
 Cliques node_triangles(const std::vector<Triangle>& triangles, std::size_t n) {
@@ -31,14 +52,18 @@ Cliques node_triangles(const std::vector<Triangle>& triangles, std::size_t n) {
 Cliques node_patches(const std::vector<Triangle>& triangles, const Cliques& around, const std::vector<std::uint8_t>& include) {
   const std::size_t n = around.size();
   Cliques p;
+  std::vector<std::int32_t> seen(n, -1);
   for (std::size_t k = 0; k < n; ++k) {
     if (!include[k]) continue;
-    const auto first = p.nodes.size();
-    p.nodes.push_back(static_cast<std::int32_t>(k));
+    const auto kk = static_cast<std::int32_t>(k);
+    const std::size_t first = p.nodes.size();
+    p.nodes.resize(first + 1 + 3 * around[k].size());
+    DistinctNodes patch(p.nodes, seen, kk, first);
+    patch.add(kk);
     for (const auto e : around[k])
-      for (const auto i : triangles[e])
-        if (std::find(p.nodes.begin() + static_cast<long>(first), p.nodes.end(), i) == p.nodes.end()) p.nodes.push_back(i);
-    p.start.push_back(static_cast<int>(p.nodes.size()));
+      for (const auto i : triangles[e]) patch.add(i);
+    p.nodes.resize(patch.length());
+    p.start.push_back(static_cast<int>(patch.length()));
   }
   return p;
 }
@@ -53,24 +78,23 @@ SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, const Cliqu
   extra_offset_.assign(extra.size() + 1, 0);
   for (std::size_t c = 0; c < extra.size(); ++c) extra_offset_[c + 1] = extra_offset_[c] + extra[c].size() * extra[c].size();
   extra_slots_.resize(extra_offset_.back());
-  std::vector<std::size_t> seen(n_, n_);
+  std::vector<std::int32_t> seen(n_, -1);
   std::vector<int> position(n_);
-  std::vector<int> column;
+  std::vector<std::int32_t> column;
   outer_.assign(n_ + 1, 0);
   inner_.clear();
   for (std::size_t j = 0; j < n_; ++j) {
-    column.clear();
-    const auto add = [&](std::int32_t i) {
-      if (seen[i] != j) {
-        seen[i] = j;
-        column.push_back(i);
-      }
-    };
-    add(static_cast<std::int32_t>(j));
+    const auto jj = static_cast<std::int32_t>(j);
+    std::size_t offered = 1 + 3 * in_triangles[j].size();
+    for (const auto c : in_extra[j]) offered += extra[c].size();
+    column.resize(offered);
+    DistinctNodes rows(column, seen, jj, 0);
+    rows.add(jj);
     for (const auto e : in_triangles[j])
-      for (const auto i : triangles[e]) add(i);
+      for (const auto i : triangles[e]) rows.add(i);
     for (const auto c : in_extra[j])
-      for (const auto i : extra[c]) add(i);
+      for (const auto i : extra[c]) rows.add(i);
+    column.resize(rows.length());
     std::sort(column.begin(), column.end());
     for (std::size_t k = 0; k < column.size(); ++k) position[column[k]] = static_cast<int>(inner_.size() + k);
     inner_.insert(inner_.end(), column.begin(), column.end());
