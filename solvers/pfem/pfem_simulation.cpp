@@ -156,8 +156,12 @@ bool PfemSimulation::iterate(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     fixed_v[i] = wall_[i] || !mesh_.in_mesh[i];
     fixed_p[i] = !mesh_.in_mesh[i];
-    const Vec2 vi = wall_[i] ? nodes_.v[i] : Vec2(v_n[i] + dt * fluid_.g);  // isolated: ballistic
-    if (fixed_v[i]) nodes_.v[i] = vi;
+    if (fixed_v[i]) {
+      nodes_.v[i] = wall_[i] ? nodes_.v[i] : Vec2(v_n[i] + dt * fluid_.g);  // isolated: ballistic
+    } else {  // the first guess is the explicit step v_n + dt a_n: the same fixed point, nearer to it
+      nodes_.v[i] = v_n[i] + dt * a_n[i];
+      nodes_.x[i] = x_n[i] + 0.5 * dt * (v_n[i] + nodes_.v[i]);
+    }
     if (fixed_p[i]) nodes_.p[i] = 0;
   }
   std::vector<P1Triangle> geo(ne);
