@@ -4,10 +4,10 @@
 //
 // The solver does not pass one of them yet; it is DISABLED_ (run it with
 // --gtest_also_run_disabled_tests) and not registered with CTest until it does:
-// - dam break: at dx = 0.04 the front runs 11.6 and 13.1 % ahead of Martin & Moyce at T = 1 and
-//   1.22 and 7-9 % at T = 2-2.6 (limit 10 %), as SPH's (benchmarks/dam_break/README.md: the
+// - dam break: at dx = 0.04 the front runs 11.6 and 12.2 % ahead of Martin & Moyce at T = 1 and
+//   1.22 and 5-9 % at T = 2-2.6 (limit 10 %), as SPH's (benchmarks/dam_break/README.md: the
 //   lead is made before T = 1.2; afterwards the front advances at the measured rate); the
-//   fluid area changes by 0.19 % (limit 1 %; commit 6c48da2).
+//   fluid area changes by 0.28 % (limit 1 %; commit 6d1ae6c).
 // The solitary wave at dx = 0.01 passes: crest speed -1.5 %, height change +0.06 %. With
 // backward Euler in time it lost 5.2 %, with the trapezoidal rule 3.4 % until the FIC term
 // took the inertia (fic_terms.hpp).
