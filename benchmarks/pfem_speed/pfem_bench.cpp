@@ -67,8 +67,7 @@ std::unique_ptr<Problem> make_problem(double n) {
     p->geo.emplace_back(p->nodes.x[t[0]], p->nodes.x[t[1]], p->nodes.x[t[2]]);
     p->h_e.push_back(p->h);
   }
-  std::vector<std::uint8_t> free_velocity(p->nodes.size());
-  for (std::size_t i = 0; i < p->nodes.size(); ++i) free_velocity[i] = !p->wall[i] && p->mesh.in_mesh[i];
+  const std::vector<std::uint8_t> free_velocity = p->mesh.free_velocity(p->wall);
   p->around = node_triangles(p->mesh.triangles, p->nodes.size());
   p->patches = node_patches(p->mesh.triangles, p->around, free_velocity);
   p->pressure_pattern = SparsePattern(p->mesh.triangles, p->around, p->patches);
@@ -166,8 +165,7 @@ void BM_Solve(benchmark::State& state) {
 // complement, the sparsity pattern with its assembly slots, and CHOLMOD's symbolic analysis.
 void BM_PressurePattern(benchmark::State& state) {
   const auto p = make_problem(static_cast<double>(state.range(0)));
-  std::vector<std::uint8_t> free_velocity(p->nodes.size());
-  for (std::size_t i = 0; i < p->nodes.size(); ++i) free_velocity[i] = !p->wall[i] && p->mesh.in_mesh[i];
+  const std::vector<std::uint8_t> free_velocity = p->mesh.free_velocity(p->wall);
   auto solver = make_cholmod_solver();
   double pattern_s = 0, analysis_s = 0;
   for (auto _ : state) {

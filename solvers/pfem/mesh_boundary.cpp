@@ -79,6 +79,12 @@ std::vector<std::uint64_t> sorted_edges(const std::vector<Triangle>& triangles, 
   return keys;
 }
 
+std::vector<std::uint8_t> FluidMesh::free_velocity(std::span<const std::uint8_t> wall) const {
+  std::vector<std::uint8_t> free(in_mesh.size());
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = !wall[i] && in_mesh[i];
+  return free;
+}
+
 double mesh_area(const std::vector<Triangle>& triangles, std::span<const Vec2> x) {
   double a = 0;
   for (const Triangle& t : triangles) a += signed_area(x[t[0]], x[t[1]], x[t[2]]);

@@ -25,6 +25,8 @@ struct FluidMesh {
                                                 // node k is a free-surface edge
 
   bool isolated(std::size_t i, bool wall) const { return !wall && !in_mesh[i]; }
+  // Per node: a fluid node in some kept triangle, whose velocity is an unknown of the step.
+  std::vector<std::uint8_t> free_velocity(std::span<const std::uint8_t> wall) const;
 };
 
 // An undirected edge as one sortable number.

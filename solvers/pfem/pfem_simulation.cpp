@@ -118,10 +118,7 @@ void PfemSimulation::remesh() {
 void PfemSimulation::prepare_pressure_system() {
   if (pressure_pattern_current_) return;
   Stopwatch watch(cost_.remesh);
-  const std::size_t n = nodes_.size();
-  std::vector<std::uint8_t> free_velocity(n);
-  for (std::size_t i = 0; i < n; ++i) free_velocity[i] = !wall_[i] && mesh_.in_mesh[i];
-  patches_ = node_patches(mesh_.triangles, around_, free_velocity);
+  patches_ = node_patches(mesh_.triangles, around_, mesh_.free_velocity(wall_));
   pressure_pattern_ = SparsePattern(mesh_.triangles, around_, patches_);
   pressure_solver_->analyze(pressure_pattern_.zero_matrix());
   pressure_pattern_current_ = true;
@@ -152,12 +149,13 @@ bool PfemSimulation::iterate(double dt) {
   const double theta = o.theta;
   const std::vector<double> p_n = nodes_.p;
   place_walls(t_ + dt, nodes_);
+  const std::vector<std::uint8_t> free_v = mesh_.free_velocity(wall_);
   std::vector<std::uint8_t> fixed_v(n), fixed_p(n);
   for (std::size_t i = 0; i < n; ++i) {
-    fixed_v[i] = wall_[i] || !mesh_.in_mesh[i];
+    fixed_v[i] = !free_v[i];
     fixed_p[i] = !mesh_.in_mesh[i];
     if (fixed_v[i]) {
-      nodes_.v[i] = wall_[i] ? nodes_.v[i] : Vec2(v_n[i] + dt * fluid_.g);  // isolated: ballistic
+      if (!wall_[i]) nodes_.v[i] = v_n[i] + dt * fluid_.g;  // isolated: ballistic
     } else {  // the first guess is the explicit step v_n + dt a_n: the same fixed point, nearer to it
       nodes_.v[i] = v_n[i] + dt * a_n[i];
       nodes_.x[i] = x_n[i] + 0.5 * dt * (v_n[i] + nodes_.v[i]);
