@@ -107,10 +107,17 @@ SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, const Cliqu
       for (const auto i : triangles[e]) rows.add(i);
     for (const auto c : in_extra[j])
       for (const auto i : extra[c]) rows.add(i);
-    column.resize(rows.length());
-    std::sort(column.begin(), column.end());
-    for (std::size_t k = 0; k < column.size(); ++k) position[column[k]] = static_cast<int>(inner_.size() + k);
-    inner_.insert(inner_.end(), column.begin(), column.end());
+    // The rows are distinct, so each one's place in the sorted column is the number of rows
+    // below it: a branch-free rank sort, O(count^2) for about 19 rows, where a comparison sort's
+    // branches are unpredictable.
+    const std::size_t count = rows.length(), base = inner_.size();
+    inner_.resize(base + count);
+    for (std::size_t k = 0; k < count; ++k) {
+      std::size_t rank = 0;
+      for (std::size_t l = 0; l < count; ++l) rank += static_cast<std::size_t>(column[l] < column[k]);
+      inner_[base + rank] = column[k];
+      position[column[k]] = static_cast<int>(base + rank);
+    }
     outer_[j + 1] = static_cast<int>(inner_.size());
     for (const auto e : in_triangles[j]) {
       const Triangle& t = triangles[e];
