@@ -150,15 +150,14 @@ bool PfemSimulation::iterate(double dt) {
   const std::vector<double> p_n = nodes_.p;
   place_walls(t_ + dt, nodes_);
   const std::vector<std::uint8_t> free_v = mesh_.free_velocity(wall_);
-  std::vector<std::uint8_t> fixed_v(n), fixed_p(n);
+  std::vector<std::uint8_t> fixed_p(n);
   for (std::size_t i = 0; i < n; ++i) {
-    fixed_v[i] = !free_v[i];
     fixed_p[i] = !mesh_.in_mesh[i];
-    if (fixed_v[i]) {
-      if (!wall_[i]) nodes_.v[i] = v_n[i] + dt * fluid_.g;  // isolated: ballistic
-    } else {  // the first guess is the explicit step v_n + dt a_n: the same fixed point, nearer to it
+    if (free_v[i]) {  // the first guess is the explicit step v_n + dt a_n: the same fixed point, nearer to it
       nodes_.v[i] = v_n[i] + dt * a_n[i];
       nodes_.x[i] = x_n[i] + 0.5 * dt * (v_n[i] + nodes_.v[i]);
+    } else if (!wall_[i]) {
+      nodes_.v[i] = v_n[i] + dt * fluid_.g;  // isolated: ballistic
     }
     if (fixed_p[i]) nodes_.p[i] = 0;
   }
@@ -213,7 +212,7 @@ bool PfemSimulation::iterate(double dt) {
           Rv(mesh_.triangles[e][k], 1) += rhs_v[e][k].y();
         }
       for (std::size_t i = 0; i < n; ++i)
-        if (fixed_v[i]) Rv.row(static_cast<Eigen::Index>(i)).setZero();
+        if (!free_v[i]) Rv.row(static_cast<Eigen::Index>(i)).setZero();
     }
     {
       // The momentum correction dv = Rv / diag(A): A = rho M / (theta dt) + mu L is diagonal to
@@ -223,7 +222,7 @@ bool PfemSimulation::iterate(double dt) {
       if (factorise) momentum_diagonal = assembled_diagonal(mesh_.triangles, local, n);
       for (std::size_t i = 0; i < n; ++i) {
         const auto r = static_cast<Eigen::Index>(i);
-        dV.row(r) = fixed_v[i] ? Eigen::RowVector2d::Zero() : Eigen::RowVector2d(Rv.row(r) / momentum_diagonal[i]);
+        dV.row(r) = free_v[i] ? Eigen::RowVector2d(Rv.row(r) / momentum_diagonal[i]) : Eigen::RowVector2d::Zero();
       }
     }
     double dv2 = 0, v2 = 0;

@@ -6,29 +6,24 @@
 namespace tf::pfem {
 namespace {
 
-// For every node: the indices of the cliques holding it (of count cliques whose nodes are
-// nodes_of(c)) and, in at, where the node stands in each of them.
-struct Holders {
-  Cliques of;
-  std::vector<std::int32_t> at;
-};
-
+// For every node: the indices of the cliques holding it, of count cliques whose nodes are
+// nodes_of(c); and, when at is given, where the node stands in each of them (at[k] for the
+// holder nodes[k]).
 template <class NodesOf>
-Holders holders(std::size_t n, std::size_t count, const NodesOf& nodes_of) {
-  Holders h;
-  Cliques& of = h.of;
-  of.start.assign(n + 1, 0);
+Cliques holders(std::size_t n, std::size_t count, const NodesOf& nodes_of, std::vector<std::int32_t>* at = nullptr) {
+  Cliques h;
+  h.start.assign(n + 1, 0);
   for (std::size_t c = 0; c < count; ++c)
-    for (const auto i : nodes_of(c)) ++of.start[i + 1];
-  for (std::size_t i = 0; i < n; ++i) of.start[i + 1] += of.start[i];
-  of.nodes.resize(of.start[n]);
-  h.at.resize(of.start[n]);
-  std::vector<int> fill(of.start.begin(), of.start.end() - 1);
+    for (const auto i : nodes_of(c)) ++h.start[i + 1];
+  for (std::size_t i = 0; i < n; ++i) h.start[i + 1] += h.start[i];
+  h.nodes.resize(h.start[n]);
+  if (at) at->resize(h.start[n]);
+  std::vector<int> fill(h.start.begin(), h.start.end() - 1);
   for (std::size_t c = 0; c < count; ++c) {
     std::int32_t q = 0;
     for (const auto i : nodes_of(c)) {
-      h.at[fill[i]] = q++;
-      of.nodes[fill[i]++] = static_cast<std::int32_t>(c);
+      if (at) (*at)[fill[i]] = q++;
+      h.nodes[fill[i]++] = static_cast<std::int32_t>(c);
     }
   }
   return h;
@@ -58,7 +53,7 @@ private:
 }  // namespace
 
 Cliques node_triangles(const std::vector<Triangle>& triangles, std::size_t n) {
-  return holders(n, triangles.size(), [&](std::size_t e) { return std::span<const std::int32_t>(triangles[e]); }).of;
+  return holders(n, triangles.size(), [&](std::size_t e) { return std::span<const std::int32_t>(triangles[e]); });
 }
 
 Cliques node_patches(const std::vector<Triangle>& triangles, const Cliques& around, const std::vector<std::uint8_t>& include) {
@@ -85,8 +80,8 @@ SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, const Cliqu
   // Column j: its diagonal and the nodes of every clique holding j, each once (marked by
   // seen[i] == j), sorted; then each clique's entries (i, j) take their slots from the
   // positions of the rows i in that column.
-  const Holders extra_holders = holders(n_, extra.size(), [&](std::size_t c) { return extra[c]; });
-  const Cliques& in_extra = extra_holders.of;
+  std::vector<std::int32_t> at_in_extra;  // where node j stands in its holder in_extra.nodes[k]
+  const Cliques in_extra = holders(n_, extra.size(), [&](std::size_t c) { return extra[c]; }, &at_in_extra);
   slots_.resize(triangles.size());
   extra_offset_.assign(extra.size() + 1, 0);
   for (std::size_t c = 0; c < extra.size(); ++c) extra_offset_[c + 1] = extra_offset_[c] + extra[c].size() * extra[c].size();
@@ -127,7 +122,7 @@ SparsePattern::SparsePattern(const std::vector<Triangle>& triangles, const Cliqu
     for (int k = in_extra.start[j]; k < in_extra.start[j + 1]; ++k) {
       const auto c = static_cast<std::size_t>(in_extra.nodes[k]);
       const auto nodes_c = extra[c];
-      const auto m = nodes_c.size(), q = static_cast<std::size_t>(extra_holders.at[k]);
+      const auto m = nodes_c.size(), q = static_cast<std::size_t>(at_in_extra[k]);
       for (std::size_t p = 0; p < m; ++p) extra_slots_[extra_offset_[c] + p * m + q] = position[nodes_c[p]];
     }
   }
