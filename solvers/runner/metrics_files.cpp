@@ -528,7 +528,7 @@ json metrics_json(const SweepResults& results) {
             {"threads_per_job", results.threads},
             {"sweep_wall_s", results.wall_s},
             {"generated_utc", utc_now_iso8601()},
-            {"commit", source_commit(TWINFLUME_SOURCE_DIR)},
+            {"commit", build_commit()},
             {"host", host_name()},
             {"hardware_threads", std::thread::hardware_concurrency()},
             {"scenes", json::object()},

@@ -4,9 +4,10 @@
 // series.csv renamed from their .part files) whose inputs match what would be run now:
 // the scene file's SHA-256, the solver, the numerics, dx and the source commit. Anything else —
 // no folder, no or unreadable manifest, status running (a killed run) or failed, a .part file
-// left, changed inputs — is run again from scratch. The commit is source_commit()'s string, so
-// in a work tree with local changes ("<hash>-dirty") an edit of the code alone does not rerun a
-// run: commit first, or delete the run folders. One sweep per output folder at a time (a run
+// left, changed inputs — is run again from scratch. The commit is build_commit(), the one the
+// binary was built from: a commit that is not built (a README edit) keeps the runs; built from a
+// work tree with local changes ("<hash>-dirty"), an edit of the code alone does not rerun a run:
+// commit and build first, or delete the run folders. One sweep per output folder at a time (a run
 // another sweep is making says "running" and would be cleared).
 #include <filesystem>
 #include <string>
@@ -20,7 +21,7 @@ struct RunInputs {
   std::string solver;
   nlohmann::json numerics;  // to_json(scene options): null values (derived, like c0) match anything
   double dx = 0;
-  std::string commit;       // source_commit() of this build
+  std::string commit;       // build_commit() of this binary
 };
 
 enum class RunVerdict { keep, run };

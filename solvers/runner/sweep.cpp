@@ -121,7 +121,7 @@ SweepResults run_sweep(const SweepOptions& o, std::ostream& progress) {
   run_child_jobs(theory_jobs, o.jobs);
 
   // The resume rule: keep what is finished and unchanged, clear the rest.
-  const std::string commit = source_commit(TWINFLUME_SOURCE_DIR);
+  const std::string commit = build_commit();
   std::vector<bool> kept(plan.size(), false);
   std::vector<std::size_t> to_run;
   std::vector<ChildJob> jobs;

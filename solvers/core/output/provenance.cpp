@@ -1,11 +1,9 @@
 #include "core/output/provenance.hpp"
 
 #include <array>
-#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -48,33 +46,6 @@ private:
   std::unique_ptr<EVP_MD_CTX, DigestContextDeleter> ctx_;
 };
 
-// Quotes an argument for /bin/sh.
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct PipeCloser {
-  int* status;
-  void operator()(std::FILE* f) const { *status = pclose(f); }
-};
-
-// Standard output of a shell command, or nothing when it cannot run or exits non-zero.
-std::optional<std::string> command_output(const std::string& command) {
-  int status = -1;
-  std::string out;
-  {
-    std::unique_ptr<std::FILE, PipeCloser> pipe(popen(command.c_str(), "r"), PipeCloser{&status});
-    if (!pipe) return std::nullopt;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe.get())) > 0) out.append(buffer.data(), n);
-  }
-  if (status != 0) return std::nullopt;
-  return out;
-}
-
 }  // namespace
 
 std::string sha256_hex(std::string_view data) {
@@ -94,16 +65,6 @@ std::string sha256_of_file(const std::filesystem::path& file) {
   }
   if (in.bad()) throw std::runtime_error("error while reading " + file.string() + " to hash it");
   return sha.hex();
-}
-
-std::string source_commit(const std::filesystem::path& source_dir) {
-  const std::string git = "git -C " + shell_quote(source_dir.string());
-  const auto head = command_output(git + " rev-parse --verify HEAD 2>/dev/null");
-  if (!head || head->size() < 40) return "unknown";
-  std::string commit = head->substr(0, head->find_first_of(" \r\n"));
-  const auto changes = command_output(git + " status --porcelain 2>/dev/null");
-  if (!changes || !changes->empty()) commit += "-dirty";  // unknown state counts as dirty
-  return commit;
 }
 
 std::string host_name() {

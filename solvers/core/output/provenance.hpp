@@ -11,10 +11,11 @@ std::string sha256_hex(std::string_view data);
 // SHA-256 of a file's bytes; throws std::runtime_error when it cannot be read.
 std::string sha256_of_file(const std::filesystem::path& file);
 
-// `git rev-parse HEAD` of the work tree at source_dir, with "-dirty" appended when
-// `git status --porcelain` lists any change (or cannot tell); "unknown" when git, the repository
-// or its first commit is missing.
-std::string source_commit(const std::filesystem::path& source_dir);
+// The commit this binary was built from: `git rev-parse HEAD` of the source tree when the build
+// ran, with "-dirty" appended when `git status --porcelain` listed any change (or could not
+// tell); "unknown" when git, the repository or its first commit was missing. Defined in a file
+// cmake/BuildCommit.cmake writes at every build.
+std::string build_commit();
 
 std::string host_name();
 // Peak resident set size of this process so far (getrusage ru_maxrss, KiB on Linux), MiB.

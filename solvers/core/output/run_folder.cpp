@@ -64,7 +64,7 @@ RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string 
       {"time_start_s", scene.time.start},
       {"time_end_s", scene.time.end},
       {"threads", threads},
-      {"commit", source_commit(TWINFLUME_SOURCE_DIR)},
+      {"commit", build_commit()},
       {"host", host_name()},
       {"started_utc", utc_now_iso8601()},
       {"twinflume_version", TWINFLUME_VERSION},

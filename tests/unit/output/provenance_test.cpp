@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -62,21 +65,47 @@ TEST(Provenance, HostNameIsKnown) {
 
 bool run(const std::string& command) { return std::system(command.c_str()) == 0; }
 
-TEST(Provenance, SourceCommitOfAGitTree) {
+// What cmake/BuildCommit.cmake writes for the work tree at dir (into a file beside it): the
+// string build_commit() returns.
+std::string commit_recorded_for(const std::filesystem::path& dir) {
+  const std::filesystem::path cpp = dir.parent_path() / "build_commit.cpp";
+  const std::string command = std::string("'") + TWINFLUME_CMAKE_COMMAND + "' -DSOURCE_DIR='" +
+                              dir.string() + "' -DOUTPUT='" + cpp.string() + "' -P '" +
+                              TWINFLUME_SOURCE_DIR + "/cmake/BuildCommit.cmake'";
+  if (!run(command)) return "cmake failed";
+  std::ifstream in(cpp);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::smatch m;
+  return std::regex_search(text, m, std::regex("return \"([^\"]*)\";")) ? m[1].str() : "no return";
+}
+
+TEST(Provenance, BuildCommitScriptOfAGitTree) {
   if (!run("git --version >/dev/null 2>&1")) GTEST_SKIP() << "git is not installed";
   TempDir tmp;
-  const std::string dir = tmp.path().string();
-  EXPECT_EQ(source_commit(tmp.path()), "unknown");  // not a repository
+  const std::filesystem::path tree = tmp.path() / "tree";
+  const std::string dir = tree.string();
+  std::filesystem::create_directories(tree);
+  EXPECT_EQ(commit_recorded_for(tree), "unknown");  // not a repository
   ASSERT_TRUE(run("git -C " + dir + " init -q"));
-  EXPECT_EQ(source_commit(tmp.path()), "unknown");  // no commit yet
-  tmp.write("scene.toml", "name = \"a\"\n");
+  EXPECT_EQ(commit_recorded_for(tree), "unknown");  // no commit yet
+  tmp.write("tree/scene.toml", "name = \"a\"\n");
   ASSERT_TRUE(run("git -C " + dir + " add scene.toml && git -C " + dir +
                   " -c user.name=t -c user.email=t@example.org commit -q -m one"));
-  const std::string clean = source_commit(tmp.path());
+  const std::string clean = commit_recorded_for(tree);
   EXPECT_TRUE(std::regex_match(clean, std::regex("[0-9a-f]{40}"))) << clean;
-  tmp.write("scene.toml", "name = \"b\"\n");
-  EXPECT_EQ(source_commit(tmp.path()), clean + "-dirty");
-  EXPECT_EQ(source_commit(tmp.path() / "missing"), "unknown");
+  tmp.write("tree/scene.toml", "name = \"b\"\n");
+  EXPECT_EQ(commit_recorded_for(tree), clean + "-dirty");
+  EXPECT_EQ(commit_recorded_for(tree / "missing"), "unknown");
+}
+
+// This binary's commit is one of the source repository's (or unknown without git).
+TEST(Provenance, BuildCommitIsACommitOfTheSourceTree) {
+  const std::string commit = build_commit();
+  if (commit == "unknown") GTEST_SKIP() << "built without git or outside a repository";
+  ASSERT_TRUE(std::regex_match(commit, std::regex("[0-9a-f]{40}(-dirty)?"))) << commit;
+  EXPECT_TRUE(run(std::string("git -C '") + TWINFLUME_SOURCE_DIR + "' cat-file -e " +
+                  commit.substr(0, 40) + "^{commit}"))
+      << commit << " is not a commit of " << TWINFLUME_SOURCE_DIR;
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ protected:
     scene_.output.gauge_hz = 10;
     scene_.gauges = {{"G1", 1.0}};
     expected_ = {sha256_of_file(scene_.file), "sph", to_json(scene_.sph), 0.05,
-                 source_commit(TWINFLUME_SOURCE_DIR)};
+                 build_commit()};
   }
   std::filesystem::path run(const std::string& name, RunStatus status) {
     const auto dir = tmp_.path() / name;
