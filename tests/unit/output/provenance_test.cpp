@@ -4,13 +4,12 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
 
 #include "../reference/temp_dir.hpp"
+#include "read_text.hpp"
 
 namespace tf {
 namespace {
@@ -73,8 +72,7 @@ std::string commit_recorded_for(const std::filesystem::path& dir) {
                               dir.string() + "' -DOUTPUT='" + cpp.string() + "' -P '" +
                               TWINFLUME_SOURCE_DIR + "/cmake/BuildCommit.cmake'";
   if (!run(command)) return "cmake failed";
-  std::ifstream in(cpp);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = testing::read_text(cpp);
   std::smatch m;
   return std::regex_search(text, m, std::regex("return \"([^\"]*)\";")) ? m[1].str() : "no return";
 }
