@@ -11,7 +11,7 @@ Modules, one purpose each:
   tables_regular    regular-wave tables (issue 5 targets, gauge measures, convergence, cost)
   figures_regular   regular-wave figures (finest run against theory, convergence, cost)
   page_regular      the regular-wave page
-  measures          numbers of the transient pages: resolution sensitivity, probe peaks and impulses
+  measures          numbers of the transient pages: the resolution sensitivity
   breaking          the first overturning of the front in the snapshots
   figures_series    gauge series at every resolution with the reference, probe pressure series
   figures_fields    particle / mesh pictures coloured by speed and pressure

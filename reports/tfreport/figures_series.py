@@ -48,14 +48,15 @@ def gauge_series_figure(scene, gauges, series, references, t_range):
 
 
 def probe_series_figure(scene, probes, series, peaks):
-    """probes: names; series: [(run, probes.csv dict)]; peaks: {(id(run), probe): probe_peak dict}.
+    """probes: names; series: [(run, probes.csv dict)]; peaks: {(id(run), probe): the run's probe record
+    in metrics.json}, for the probes the water reached.
     Left: the whole record; right: the impact, from 0.4 s before the earliest peak to 0.6 s after
     the latest."""
     styles = run_styles([r for r, _ in series])
     fig, axes = plt.subplots(len(probes), 2, figsize=(11, 1.6 * len(probes) + 0.9), squeeze=False,
                              layout="constrained", gridspec_kw=dict(width_ratios=[1.3, 1]))
     for pi, name in enumerate(probes):
-        times = [peaks[(id(r), name)]["t_max_s"] for r, _ in series if peaks.get((id(r), name))]
+        times = [peaks[(id(r), name)]["t_p_max_s"] for r, _ in series if peaks.get((id(r), name))]
         for ax in axes[pi]:
             for run, data in series:
                 if name in data:

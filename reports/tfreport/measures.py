@@ -5,11 +5,7 @@ dx1 < dx2, the coarser gauge series interpolated linearly onto the finer one's s
 both exist,
     S = sqrt(mean over every gauge and common sample of (eta_dx1 - eta_dx2)^2) / max |eta_dx1|,
 the maximum taken over every gauge and sample of the finer run; per gauge the same with that
-gauge's samples and maximum.
-
-Probe peaks: the maximum pressure p_max and its time, the minimum (suction) and its time, and
-the impulse of the impact I = integral of p dt (trapezoidal rule) over the contiguous interval
-around the peak where p > 0."""
+gauge's samples and maximum."""
 import numpy as np
 
 
@@ -41,26 +37,3 @@ def resolution_sensitivity(fine, coarse, gauges):
         return None, per_gauge
     d = np.concatenate(diffs)
     return float(np.sqrt(np.mean(d ** 2)) / max(peaks)), per_gauge
-
-
-def probe_peak(t, p):
-    """{p_max_Pa, t_max_s, p_min_Pa, t_min_s, impulse_Pa_s} of one probe series, or None if it has
-    no finite sample."""
-    ok = np.isfinite(p)
-    if not ok.any():
-        return None
-    t, p = t[ok], p[ok]
-    i = int(np.argmax(p))
-    j = int(np.argmin(p))
-    impulse = 0.0
-    if p[i] > 0:
-        lo = i
-        while lo > 0 and p[lo - 1] > 0:
-            lo -= 1
-        hi = i
-        while hi < len(p) - 1 and p[hi + 1] > 0:
-            hi += 1
-        seg_t, seg_p = t[lo:hi + 1], p[lo:hi + 1]
-        impulse = float(np.sum(0.5 * (seg_p[1:] + seg_p[:-1]) * np.diff(seg_t))) if hi > lo else 0.0
-    return {"p_max_Pa": float(p[i]), "t_max_s": float(t[i]), "p_min_Pa": float(p[j]), "t_min_s": float(t[j]),
-            "impulse_Pa_s": impulse}

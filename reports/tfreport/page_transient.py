@@ -37,9 +37,12 @@ gauge; per gauge the same with that gauge alone. 0 means the finer resolution ch
 <li><b>Accuracy against cost</b>: for each completed run, the mean over the gauges that have a
 reference of |NRMSE| and of |peak error| (the highest-water error where the reference gives one,
 else the crest-height error against the solitary target), against the run's wall time.</li>
-<li><b>Probe peaks</b>: the largest pressure and its time, the smallest (suction) and its time, and
-the impulse I = &int; p dt (trapezoidal rule) over the contiguous interval around the peak where
-p &gt; 0.</li>
+<li><b>Probe peaks</b>, as the runner measured them (metrics.json's probe records,
+solvers/core/metrics/pressure_impact.hpp): the largest pressure sample and its time; the event
+window, half the scene's peak period either side of the peak; the suction, the lowest pressure in
+that window, and its time; the impulse I = &int; p dt (trapezoidal rule) over the pulse, the
+interval around the peak inside the window where p &gt; 0, bounded by its interpolated zero
+crossings. A probe the water never reached has none.</li>
 <li><b>Breaking</b>: the first snapshot in which a vertical line at the front of the wave crosses fluid,
 then at least 2 dx of air, then fluid belonging to the main body of water (not a drop), on at
 least two lines dx/2 apart, away from walls and obstacles by more than 3 dx; x<sub>b</sub> is
@@ -125,21 +128,22 @@ def probe_section(scene, results, files):
         probes += [n for n in d if n != "time_s" and n not in probes]
     if not probes:
         return ""
-    peaks = {}
-    for r, d in series:
-        for p in probes:
-            if p in d:
-                peaks[(id(r), p)] = measures.probe_peak(d["time_s"], d[p])
+    records = {(id(r), k.get("probe")): k for r, _ in series for k in r.get("probes") or []}
+    peaks = {key: k for key, k in records.items() if k.get("reached")}
     rows = []
     for r, _ in series:
         for p in probes:
             k = peaks.get((id(r), p))
             if k:
-                rows.append(f"<tr><td>{esc(run_label(r))}</td><td>{esc(p)}</td><td>{k['p_max_Pa'] / 1000:.3g}</td>"
-                            f"<td>{k['t_max_s']:.3f}</td><td>{k['p_min_Pa'] / 1000:.3g}</td><td>{k['t_min_s']:.3f}</td>"
-                            f"<td>{k['impulse_Pa_s']:.4g}</td></tr>")
-    table = ("<table class='probe-peaks'><tr><th>run</th><th>probe</th><th>peak p (kPa)</th><th>at t (s)</th><th>min p (kPa)</th>"
-             "<th>at t (s)</th><th>impulse of the peak (Pa s)</th></tr>" + "".join(rows) + "</table>")
+                rows.append(f"<tr><td>{esc(run_label(r))}</td><td>{esc(p)}</td><td>{k['p_max_pa'] / 1000:.3g}</td>"
+                            f"<td>{k['t_p_max_s']:.3f}</td><td>{k['p_min_pa'] / 1000:.3g}</td><td>{k['t_p_min_s']:.3f}</td>"
+                            f"<td>{k['impulse_pa_s']:.4g}</td></tr>")
+            else:
+                why = "not reached: no positive pressure" if (id(r), p) in records else "no record in metrics.json"
+                rows.append(f"<tr><td>{esc(run_label(r))}</td><td>{esc(p)}</td><td colspan='5'>{why}</td></tr>")
+    table = ("<table class='probe-peaks'><tr><th>run</th><th>probe</th><th>peak p (kPa)</th><th>at t (s)</th>"
+             "<th>suction p (kPa)</th><th>at t (s)</th><th>impulse of the pulse (Pa s)</th></tr>" + "".join(rows)
+             + "</table>")
     return "<h3>Probe pressures</h3>" + probe_series_figure(scene, probes, series, peaks) + table
 
 

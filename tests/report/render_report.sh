@@ -63,12 +63,19 @@ for solver in ("SPH", "PFEM"):
     check(ok, f"{solver} dx 0.04 m: overturning at t_b = 18.69 s, x_b = 12.08 m +- 2 dx (page: {r[2:4]})")
 check("no overturning" in breaking.get("SPH dx = 0.1 m", ["", "", ""])[2], "SPH dx 0.1 m: no overturning")
 check("PFEM dx = 0.1 m" not in breaking, "the unstable PFEM dx 0.1 m run is not searched")
-# Probe FP1 of SPH dx 0.04: Gaussian pulse of 3000 Pa at 18.74 s + lag 0.2 dx, width 0.02 s:
-# impulse 3000 * 0.02 * sqrt(pi) = 106.3 Pa s.
+# Probe FP1 of SPH dx 0.04, as the run's record in metrics.json gives it: a Gaussian pulse of
+# 3000 Pa at 18.74 s + lag 0.2 dx, width 0.02 s, impulse 3000 * 0.02 * sqrt(pi) = 106.3 Pa s.
 peaks = {(r[0], r[1]): r for r in rows("probe-peaks")}
 r = peaks.get(("SPH dx = 0.04 m", "FP1"), ["?"] * 7)
 check(abs(num(r[2]) - 3.0) < 0.01 and abs(num(r[3]) - 18.748) < 1.5e-3, f"FP1 peak 3 kPa at 18.748 s (page: {r[2:4]})")
 check(abs(num(r[6]) - 3000 * 0.02 * math.sqrt(math.pi)) < 0.5, f"FP1 impulse 106.3 Pa s (page: {r[6]})")
+# Suction as the runner defines it, the lowest pressure within the event window: FP1's pulse
+# never goes below zero, so its record names the window's start, 0.78 s before the peak (the
+# lowest sample of the whole record is at t = 0); BP1's dip of -800 Pa at 18.95 s + lag 0.2 dx.
+r = peaks.get(("SPH dx = 0.04 m", "FP1"), ["?"] * 7)
+check(abs(num(r[5]) - 17.968) < 1.5e-3, f"FP1 suction time 17.968 s, the record's (page: {r[5]})")
+r = peaks.get(("SPH dx = 0.04 m", "BP1"), ["?"] * 7)
+check(abs(num(r[4]) + 0.8) < 1e-3 and abs(num(r[5]) - 18.958) < 1.5e-3, f"BP1 suction -0.8 kPa at 18.958 s (page: {r[4:6]})")
 check(not any(k[0].startswith("PFEM dx = 0.1 m") for k in peaks), "the unstable run has no probe peaks")
 check("Not plotted (not results): PFEM dx = 0.1 m" in html.unescape(re.sub(r"<[^>]+>", "", text)),
       "the unstable PFEM run is listed as not plotted")

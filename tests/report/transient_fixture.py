@@ -16,8 +16,10 @@ solvers/runner/metrics_files.cpp. No solver is involved; every number is set her
 - PFEM dx 0.1 is unstable (its folder holds what an unstable run leaves), so it must never be
   plotted;
 - the per-gauge and per-probe records carry invented measure names (not the runner's), to show
-  that the report renders any field metrics.json holds, and the gauges also the runner's nrmse
-  and max_error, for the accuracy-against-cost chart.
+  that the report renders any field metrics.json holds, the gauges also the runner's nrmse and
+  max_error, for the accuracy-against-cost chart, and the probes the runner's impact measures
+  (solvers/core/metrics/pressure_impact.hpp) of the pulses written here, which the report's
+  probe table shows.
 Usage: transient_fixture.py SCENE_TOML SWEEP_DIR (SWEEP_DIR/theory/<scene>.csv must exist)"""
 import csv
 import hashlib
@@ -32,6 +34,8 @@ from matplotlib.tri import Triangulation
 
 PEAK_T, PEAK_PA, PULSE_S = 18.74, 3000.0, 0.02
 SUCTION_T, SUCTION_PA = 18.95, -800.0
+PROBE_SCALE = {"FP1": 1.0, "FP2": 0.5, "BP1": 0.6, "BP2": 0.3}  # of PEAK_PA; BP1 also has the suction dip
+EVENT_HALF_S = 0.78  # the event window's half width, half a peak period
 BREAK_T = 18.69
 CREST_A, CREST_SIGMA, CREST_C = 0.2, 0.5, 1.2  # m, m, m/s
 AIR_HALF_WIDTH, AIR_HALF_HEIGHT = 0.25, 0.09    # m: 0.18 m of air, > 2 dx at 0.04, < 2 dx at 0.1
@@ -105,7 +109,7 @@ def write_run(run_dir, scene_file, scene, solver, dx, status, theory):
     names, data = theory
     t = data[:, 0]
     keep = t <= t_end
-    eps, lag = (-0.5 * dx, 0.2 * dx) if solver == "sph" else (-0.3 * dx, 0.4 * dx)
+    eps, lag = distortion(solver, dx)
     cols = [t[keep]] + [np.nan_to_num(np.interp(t[keep] - lag, t, data[:, i])) * (1 + eps)
                         for i in range(1, len(names))]
     write_csv(os.path.join(run_dir, "gauges.csv"), names, cols)
@@ -113,8 +117,7 @@ def write_run(run_dir, scene_file, scene, solver, dx, status, theory):
     tp = np.arange(0, t_end + 1e-9, 1.0 / scene["output"]["probe_hz"])
     pulse = np.exp(-((tp - PEAK_T - lag) / PULSE_S) ** 2)
     dip = np.exp(-((tp - SUCTION_T - lag) / (4 * PULSE_S)) ** 2)
-    shapes = {"FP1": PEAK_PA * pulse, "FP2": 0.5 * PEAK_PA * pulse, "BP1": 0.6 * PEAK_PA * pulse + SUCTION_PA * dip,
-              "BP2": 0.3 * PEAK_PA * pulse}
+    shapes = {p: PROBE_SCALE[p] * PEAK_PA * pulse + (SUCTION_PA * dip if p == "BP1" else 0) for p in probes}
     write_csv(os.path.join(run_dir, "probes.csv"), ["time_s"] + probes, [tp] + [shapes[p] for p in probes])
     ts = np.arange(0, t_end + 1e-9, 1.0 / scene["output"]["series_hz"])
     speed = 0.3 + 0.5 * np.exp(-((ts - 18.8) / 0.3) ** 2)
@@ -130,6 +133,24 @@ def write_run(run_dir, scene_file, scene, solver, dx, status, theory):
     with open(os.path.join(run_dir, "manifest.json"), "w") as f:
         json.dump(manifest, f, indent=1)
     return manifest
+
+
+def distortion(solver, dx):
+    """(eps, lag): a run's gauges are the theory scaled by 1 + eps and delayed by lag (s), its
+    probe pulses delayed by lag."""
+    return (-0.5 * dx, 0.2 * dx) if solver == "sph" else (-0.3 * dx, 0.4 * dx)
+
+
+def probe_record(name, solver, dx):
+    """The runner's measures of the pulse write_run gives this probe: the Gaussian's peak, its
+    integral PEAK * PULSE_S * sqrt(pi) as the impulse, and as suction BP1's dip (the others stay
+    above zero: their lowest value is the pulse's tail at the window's start)."""
+    t_peak = PEAK_T + distortion(solver, dx)[1]
+    peak = PROBE_SCALE[name] * PEAK_PA
+    suction = (SUCTION_PA, SUCTION_T + distortion(solver, dx)[1]) if name == "BP1" else (0.0, t_peak - EVENT_HALF_S)
+    return {"probe": name, "reached": True, "p_max_pa": peak, "t_p_max_s": t_peak, "p_min_pa": suction[0],
+            "t_p_min_s": suction[1], "impulse_pa_s": peak * PULSE_S * np.sqrt(np.pi),
+            "event_window_s": [t_peak - EVENT_HALF_S, t_peak + EVENT_HALF_S], "test_peak_error": 0.1 * dx}
 
 
 def run_record(sweep, run_dir, scene, scene_file, solver, dx, m):
@@ -151,7 +172,7 @@ def run_record(sweep, run_dir, scene, scene_file, solver, dx, m):
         "gauges": [{"gauge": g["name"], "x_m": g["x"], "test_crest_error": -0.5 * dx, "test_arrival_lag_s": 0.2 * dx,
                     "nrmse": 0.5 * dx, "max_error": -dx}
                    for g in scene["gauge"]] if done else [],
-        "probes": [{"probe": p["name"], "test_peak_error": 0.1 * dx} for p in scene["probe"]] if done else [],
+        "probes": [probe_record(p["name"], solver, dx) for p in scene["probe"]] if done else [],
         "height_decay": None,
     }
 
