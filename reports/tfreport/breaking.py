@@ -13,7 +13,11 @@ least 2 dx of air, then fluid again, where
   (splashes on solids are not breakers);
 - the overturning is seen on at least two lines dx/2 apart.
 The first snapshot with one gives the breaking time t_b (so t_b is known to one snapshot
-interval) and x_b, the middle of the overturned lines."""
+interval) and x_b, the middle of the overturned lines. Its size is given with it: the tallest
+air gap under the overturned water on those lines, and the crest's rise y_top - still level. A
+plunging jet's cavity is a fair part of the rise; a gap of about MIN_AIR dx under a crest many
+spacings high is the size of the search's threshold, which disordered surface layers can also
+make (solitary_A's SPH at dx 0.1 m, benchmarks/solitary_A)."""
 from collections import deque
 
 import numpy as np
@@ -123,7 +127,9 @@ def line_intervals(snap, dx, xc):
 
 
 def overturning(snap, dx, geometry):
-    """(x_b, x_from, x_to) of an overturning front in one snapshot, or None."""
+    """(x_b, x_from, x_to, air, rise) of an overturning front in one snapshot, or None: air is the
+    tallest gap under the overturned water on its lines, rise the crest's height above still
+    water."""
     if len(snap.x) == 0:
         return None
     cells = FluidCells(snap, dx)
@@ -135,27 +141,29 @@ def overturning(snap, dx, geometry):
     x_top, y_top = top
     rise = max(y_top - (geometry.still_level if geometry.still_level is not None else y_top), 0.0)
     lines = np.arange(x_top - 2 * dx, x_top + 3 * rise + 3 * dx, dx / 2)
-    found = []
+    found, air = [], []
     for xc in lines:
         if any(lo <= xc <= hi for lo, hi in exclude):
             continue
         iv = line_intervals(snap, dx, xc)
-        for (_, below_top), (above_bottom, _) in zip(iv, iv[1:]):
-            if above_bottom - below_top >= MIN_AIR * dx and cells.in_main(xc, above_bottom + 0.25 * dx):
-                found.append(xc)
-                break
+        gaps = [above_bottom - below_top for (_, below_top), (above_bottom, _) in zip(iv, iv[1:])
+                if above_bottom - below_top >= MIN_AIR * dx and cells.in_main(xc, above_bottom + 0.25 * dx)]
+        if gaps:
+            found.append(xc)
+            air.append(max(gaps))
     found = np.array(found)
     if len(found) < 2 or np.min(np.diff(found)) > dx / 2 + 1e-9:
         return None
-    return float(np.median(found)), float(found.min()), float(found.max())
+    return float(np.median(found)), float(found.min()), float(found.max()), float(max(air)), float(rise)
 
 
 def first_overturning(snapshots, dx, geometry):
-    """{time_s, x_m, x_from_m, x_to_m, searched} of the first snapshot with an overturning front,
-    or {searched} when none shows one (searched: how many snapshots were looked at)."""
+    """{time_s, x_m, x_from_m, x_to_m, air_m, rise_m, searched} of the first snapshot with an
+    overturning front, or {searched} when none shows one (searched: how many snapshots were looked
+    at)."""
     for k in range(len(snapshots)):
         hit = overturning(snapshots.read(k), dx, geometry)
         if hit:
             return {"time_s": float(snapshots.times[k]), "x_m": hit[0], "x_from_m": hit[1], "x_to_m": hit[2],
-                    "searched": k + 1}
+                    "air_m": hit[3], "rise_m": hit[4], "searched": k + 1}
     return {"searched": len(snapshots)}

@@ -47,7 +47,10 @@ crossings. A probe the water never reached has none.</li>
 then at least 2 dx of air, then fluid belonging to the main body of water (not a drop), on at
 least two lines dx/2 apart, away from walls and obstacles by more than 3 dx; x<sub>b</sub> is
 the middle of those lines and t<sub>b</sub> that snapshot's time, so t<sub>b</sub> is known to one
-snapshot interval. The wave is taken to run towards +x.</li>
+snapshot interval. The wave is taken to run towards +x. With it, the tallest air gap under the
+overturned water on those lines, in m, in dx and against the crest's rise above still water: a
+plunging jet's cavity is a fair part of the rise, while a gap near the 2 dx threshold under a
+crest many spacings high can be disordered surface layers, not a breaker.</li>
 <li><b>Field pictures</b>: SPH particles (drawn at their spacing dx), PFEM mesh triangles (nodes
 outside every triangle: grey points) coloured by speed and by pressure, of the finest completed
 run of each solver, at the scene's own snapshot times when it lists some, else around the first
@@ -158,6 +161,13 @@ def breaking_class_entries(record, prefix=""):
     return out
 
 
+def size_of_rise(hit):
+    """The air gap as a fraction of the crest's rise above still water, when the crest rises."""
+    if hit["rise_m"] <= 0:
+        return "the crest does not rise"
+    return f"{hit['air_m'] / hit['rise_m']:.2f} of the crest's rise {hit['rise_m']:.2f} m"
+
+
 def breaking_section(results, info, geometry, files):
     found = {}
     rows = []
@@ -166,14 +176,15 @@ def breaking_section(results, info, geometry, files):
     for r in results:
         path = files[id(r)].get("snapshots.h5")
         if not path:
-            rows.append(f"<tr><td>{esc(run_label(r))}</td><td colspan='3' class='muted'>no snapshots.h5</td></tr>")
+            rows.append(f"<tr><td>{esc(run_label(r))}</td><td colspan='4' class='muted'>no snapshots.h5</td></tr>")
             continue
         snaps = SnapshotFile(path)
         hit = breaking.first_overturning(snaps, r["dx"], geometry)
         found[id(r)] = hit
         searched = f"{hit['searched']} of {len(snaps)} ({snaps.times[0]:.2f}&ndash;{snaps.times[-1]:.2f} s)"
         where = (f"<td>{hit['time_s']:.3f}</td><td>{hit['x_m']:.2f} ({hit['x_from_m']:.2f}&ndash;{hit['x_to_m']:.2f})</td>"
-                 if "time_s" in hit else "<td colspan='2' class='muted'>no overturning in the snapshots</td>")
+                 f"<td>{hit['air_m']:.3f} ({hit['air_m'] / r['dx']:.1f} dx; {size_of_rise(hit)})</td>"
+                 if "time_s" in hit else "<td colspan='3' class='muted'>no overturning in the snapshots</td>")
         cls = ""
         if any_class:
             entries = breaking_class_entries(r) or scene_classes
@@ -182,6 +193,7 @@ def breaking_section(results, info, geometry, files):
     if not rows:
         return "<p class='muted'>No completed run.</p>", found
     head = ("<table class='breaking'><tr><th>run</th><th>snapshots searched</th><th>t<sub>b</sub> (s)</th><th>x<sub>b</sub> (m) (lines)</th>"
+            "<th>tallest air gap under the overturned water (m)</th>"
             + ("<th>Grilli et al. (1997) class (metrics.json)</th>" if any_class else "") + "</tr>")
     note = "" if any_class else ("<p class='muted'>metrics.json gives no Grilli et al. (1997) breaker class for "
                                  "these runs: not shown.</p>")

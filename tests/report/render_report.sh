@@ -55,12 +55,16 @@ def check(ok, what):
     if not ok:
         failures.append(what)
 # Breaking: an air pocket 0.18 m high from t = 18.69 s, centred at x_f + c (t - t_f) + 0.15 = 12.082 m:
-# found at dx 0.04 m (2 dx = 0.08 m of air needed), not at 0.1 m (0.2 m needed).
+# found at dx 0.04 m (2 dx = 0.08 m of air needed), not at 0.1 m (0.2 m needed), with its height.
 breaking = {r[0]: r for r in rows("breaking")}
 for solver in ("SPH", "PFEM"):
     r = breaking.get(f"{solver} dx = 0.04 m", ["?"] * 4)
     ok = abs(num(r[2]) - 18.69) < 1e-3 and len(r) > 3 and abs(num(r[3]) - 12.082) < 0.08
     check(ok, f"{solver} dx 0.04 m: overturning at t_b = 18.69 s, x_b = 12.08 m +- 2 dx (page: {r[2:4]})")
+    # its size: the pocket's 0.18 m to within the fixture's lattice spacing (SPH measures between
+    # the particles' extents, PFEM between the kept triangles, whose edges end on lattice nodes)
+    ok = len(r) > 4 and abs(num(r[4]) - 0.18) <= 0.04 + 1e-9 and "of the crest's rise" in r[4]
+    check(ok, f"{solver} dx 0.04 m: air gap 0.18 m on the lattice, set against the crest's rise (page: {r[4:5]})")
 check("no overturning" in breaking.get("SPH dx = 0.1 m", ["", "", ""])[2], "SPH dx 0.1 m: no overturning")
 check("PFEM dx = 0.1 m" not in breaking, "the unstable PFEM dx 0.1 m run is not searched")
 # Probe FP1 of SPH dx 0.04, as the run's record in metrics.json gives it: a Gaussian pulse of
