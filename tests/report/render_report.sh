@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The report as a user sees it: write two synthetic sweeps, regular (report_fixture) and
 # focused_impact (transient_fixture.py), make their report with `twinflume report`, check the
-# focused_impact page states the numbers the fixture built in (the overturning at dx 0.04 m and
-# none at 0.1 m, the probe peak, time and impulse, the unstable run not plotted), render both
+# focused_impact page states the numbers the fixture built in (the overturning at dx 0.04 m with
+# its air gap and none at 0.1 m, the probe peak, time, suction and impulse of the runs' records,
+# the unstable run not plotted), render both
 # pages with headless Chromium and check each screenshot is a real page (a PNG of some size, with
 # many colours, not blank). Exit 77 (skipped) when chromium is not installed.
 # TWINFLUME_SCREENSHOT=PREFIX keeps the screenshots as PREFIX<page>.png.
