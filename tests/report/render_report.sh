@@ -77,7 +77,6 @@ check(abs(num(r[6]) - 3000 * 0.02 * math.sqrt(math.pi)) < 0.5, f"FP1 impulse 106
 # Suction as the runner defines it, the lowest pressure within the event window: FP1's pulse
 # never goes below zero, so its record names the window's start, 0.78 s before the peak (the
 # lowest sample of the whole record is at t = 0); BP1's dip of -800 Pa at 18.95 s + lag 0.2 dx.
-r = peaks.get(("SPH dx = 0.04 m", "FP1"), ["?"] * 7)
 check(abs(num(r[5]) - 17.968) < 1.5e-3, f"FP1 suction time 17.968 s, the record's (page: {r[5]})")
 r = peaks.get(("SPH dx = 0.04 m", "BP1"), ["?"] * 7)
 check(abs(num(r[4]) + 0.8) < 1e-3 and abs(num(r[5]) - 18.958) < 1.5e-3, f"BP1 suction -0.8 kPa at 18.958 s (page: {r[4:6]})")

@@ -145,9 +145,10 @@ def probe_record(name, solver, dx):
     """The runner's measures of the pulse write_run gives this probe: the Gaussian's peak, its
     integral PEAK * PULSE_S * sqrt(pi) as the impulse, and as suction BP1's dip (the others stay
     above zero: their lowest value is the pulse's tail at the window's start)."""
-    t_peak = PEAK_T + distortion(solver, dx)[1]
+    lag = distortion(solver, dx)[1]
+    t_peak = PEAK_T + lag
     peak = PROBE_SCALE[name] * PEAK_PA
-    suction = (SUCTION_PA, SUCTION_T + distortion(solver, dx)[1]) if name == "BP1" else (0.0, t_peak - EVENT_HALF_S)
+    suction = (SUCTION_PA, SUCTION_T + lag) if name == "BP1" else (0.0, t_peak - EVENT_HALF_S)
     return {"probe": name, "reached": True, "p_max_pa": peak, "t_p_max_s": t_peak, "p_min_pa": suction[0],
             "t_p_min_s": suction[1], "impulse_pa_s": peak * PULSE_S * np.sqrt(np.pi),
             "event_window_s": [t_peak - EVENT_HALF_S, t_peak + EVENT_HALF_S], "test_peak_error": 0.1 * dx}
