@@ -37,7 +37,8 @@ double mean_edge(const std::array<Vec2, 3>& x) {
 }  // namespace
 
 PfemSimulation::PfemSimulation(const Scene& scene, std::unique_ptr<PaddleLaw> paddle, int threads)
-    : scene_(scene), paddle_(std::move(paddle)), h_(scene.dx), t_(scene.time.start), threads_(std::max(1, threads)) {
+    : scene_(scene), paddle_(std::move(paddle)), h_(scene.dx), t_(scene.time.start), stall_(scene.pfem.stall_steps),
+      threads_(std::max(1, threads)) {
   fluid_.rho = scene.fluid.rho;
   fluid_.mu = scene.fluid.mu;
   fluid_.bulk = scene.pfem.bulk_modulus;
@@ -133,10 +134,10 @@ bool PfemSimulation::mesh_needs_rebuild() const {
   return std::find(remove.begin(), remove.end(), 1) != remove.end();
 }
 
-double PfemSimulation::choose_dt() const {
+double PfemSimulation::allowed_dt() const {
   double vmax = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) vmax = std::max(vmax, nodes_.v[i].norm());
-  double dt = dt_cap_;
+  double dt = scene_.pfem.dt_max;
   if (vmax > 0) dt = std::min(dt, scene_.pfem.courant * h_ / vmax);
   return std::min(dt, scene_.time.end - t_);
 }
@@ -311,7 +312,8 @@ bool PfemSimulation::iterate(double dt) {
 
 std::optional<std::string> PfemSimulation::step() {
   if (mesh_needs_rebuild()) remesh();
-  double dt = choose_dt();
+  const double allowed = allowed_dt();
+  double dt = std::min(dt_cap_, allowed);  // dt_cap_: a retried step's dt, growing back by 1.25 a step
   const NodeSet saved = nodes_;
   bool retried = false;
   while (!iterate(dt)) {
@@ -332,6 +334,7 @@ std::optional<std::string> PfemSimulation::step() {
   ++steps_;
   if (factor_age_ >= 0) ++factor_age_;
   dt_cap_ = retried ? dt : std::min(scene_.pfem.dt_max, 1.25 * dt_cap_);
+  stall_.record(dt, allowed);
   return check_guards();
 }
 
@@ -356,7 +359,7 @@ std::optional<std::string> PfemSimulation::check_guards() const {
         << " %)";
     return why.str();
   }
-  return std::nullopt;
+  return stall_.verdict();
 }
 
 }  // namespace tf::pfem

@@ -16,7 +16,8 @@
 //      is undone and retried with dt / 2, down to dt_floor; the converged step stores each
 //      node's acceleration for the next (isolated nodes: g; wall nodes: their law's);
 //   4. stability guards: NaN, a node out of the flume, the fluid area off its initial value by
-//      more than max_area_drift.
+//      more than max_area_drift, a stall (the last stall_steps steps together under 1 % of the
+//      steps allowed them: stall_watch.hpp).
 // Wall nodes carry prescribed velocities (zero, or the paddle's); the free-surface nodes keep
 // their continuity rows with the FIC free-surface term (fic_terms.hpp) pulling their pressure
 // to 0; isolated nodes fly ballistically (v += g dt) with p = 0. The size field is
@@ -34,6 +35,7 @@
 #include "pfem/node_regularisation.hpp"
 #include "pfem/nodes.hpp"
 #include "pfem/sparse_pattern.hpp"
+#include "pfem/stall_watch.hpp"
 
 namespace tf {
 class PaddleLaw;
@@ -103,7 +105,7 @@ private:
   void prepare_pressure_system();  // patches_, pressure_pattern_ and its analysis, once per mesh
   bool iterate(double dt);  // true when converged
   void place_walls(double t, NodeSet& nodes) const;
-  double choose_dt() const;
+  double allowed_dt() const;  // min(dt_max, courant h / |v|max, time left)
   bool outside_water_domain(const Vec2& x) const;
   std::optional<std::string> check_guards() const;
 
@@ -127,6 +129,7 @@ private:
   double t_ = 0, dt_ = 0, dt_cap_ = 0, area0_ = 0, remesh_area_change_ = 0,
          remesh_area_change_total_ = 0;
   std::vector<Vec2> x_remeshed_;  // node positions at the last remesh
+  StallWatch stall_;
   long steps_ = 0, total_iterations_ = 0, retries_ = 0, remeshes_ = 0, factorisations_ = 0;
   int last_iterations_ = 0;
   int threads_ = 1;

@@ -33,6 +33,7 @@ nlohmann::json to_json(const PfemOptions& o) {
       {"courant", o.courant},
       {"dt_max", o.dt_max},
       {"dt_floor", o.dt_floor},
+      {"stall_steps", o.stall_steps},
       {"theta", o.theta},
       {"remesh", to_string(o.remesh)},
       {"remesh_displacement", o.remesh_displacement},

@@ -23,6 +23,7 @@ PfemOptions parse_pfem_options(TomlTable& t) {
   o.dt_max = t.positive_or("dt_max", o.dt_max);
   o.dt_floor = t.positive_or("dt_floor", o.dt_floor);
   if (o.dt_floor >= o.dt_max) t.fail("dt_floor", "expected a dt floor below dt_max");
+  o.stall_steps = static_cast<int>(t.integer_or("stall_steps", o.stall_steps, 0, 1000000));
   o.theta = t.positive_or("theta", o.theta);
   if (o.theta < 0.5 || o.theta > 1.0)
     t.fail("theta", "expected a time-integration weight from 0.5 (trapezoidal) to 1 (backward Euler)");

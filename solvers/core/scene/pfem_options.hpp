@@ -19,6 +19,8 @@ struct PfemOptions {
   double courant = 0.5;               // node displacement per step over local spacing
   double dt_max = 1e-3;               // s
   double dt_floor = 1e-7;             // s; a step that fails below this: unstable
+  int stall_steps = 1000;             // > 0: unstable when this many steps together took under 1 %
+                                      // of the steps allowed (stall_watch.hpp); 0: off
   double theta = 0.5;                 // the velocity's theta rule: 0.5 trapezoidal (second order,
                                       // Kratos), 1 backward Euler (damps waves), fic_terms.hpp
   RemeshPolicy remesh = RemeshPolicy::every_step;   // or on_quality: only when the mesh needs it

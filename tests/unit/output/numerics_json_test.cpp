@@ -108,6 +108,7 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   o.courant = 0.3;
   o.dt_max = 5e-4;
   o.dt_floor = 1e-8;
+  o.stall_steps = 250;
   o.theta = 0.6;
   o.remesh = RemeshPolicy::on_quality;
   o.remesh_displacement = 0.1;
@@ -116,7 +117,7 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   o.factorisation_reuse = 4;
   o.contact_gap = 0.1;
   const json j = to_json(o);
-  EXPECT_EQ(j.size(), 15u);
+  EXPECT_EQ(j.size(), 16u);
   EXPECT_EQ(j["remesh"], "on_quality");
   EXPECT_EQ(j["linear_solver"], "eigen_cg");
   EXPECT_TRUE(j["max_iterations"].is_number_integer());
@@ -130,6 +131,7 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   EXPECT_EQ(r.courant, o.courant);
   EXPECT_EQ(r.dt_max, o.dt_max);
   EXPECT_EQ(r.dt_floor, o.dt_floor);
+  EXPECT_EQ(r.stall_steps, o.stall_steps);
   EXPECT_EQ(r.factorisation_reuse, o.factorisation_reuse);
   EXPECT_EQ(r.contact_gap, o.contact_gap);
   EXPECT_EQ(r.theta, o.theta);
