@@ -113,6 +113,17 @@ std::vector<Triangle> alpha_filter(const std::vector<Triangle>& delaunay, std::s
   kept.reserve(delaunay.size());
   for (const Triangle& t : delaunay)
     if (keep_triangle(t, x, v, flags, h, rules)) kept.push_back(t);
+  std::vector<int> fluid_triangles(x.size(), 0);  // kept triangles of each fluid node
+  for (const Triangle& t : kept)
+    for (const auto i : t) fluid_triangles[i] += !flags.wall[i];
+  std::erase_if(kept, [&](const Triangle& t) {  // a lone drop on a wall
+    int walls = 0, lone = 0;
+    for (const auto i : t) {
+      walls += flags.wall[i];
+      lone += !flags.wall[i] && fluid_triangles[i] == 1;
+    }
+    return walls == 2 && lone == 1;
+  });
   return kept;
 }
 

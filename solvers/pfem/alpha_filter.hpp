@@ -32,6 +32,12 @@
 // - a triangle of free-surface nodes only (previous mesh) whose nodal speeds differ by more than
 //   speed_ratio and whose area is shrinking is rejected: it would bridge two approaching free
 //   surfaces (a jet reaching a pool) before they touch.
+// Of the kept triangles, alpha_filter then drops one of two wall nodes and a fluid node that is
+// in no other kept triangle: that node is a lone drop on the wall, one triangle's continuity
+// row for three pressures with only its velocity free, and the iteration converged on it only
+// at microsecond steps (the focused impact at dx 0.014 m stalled at t = 19.77 s on a drop at
+// the box's top front corner, 7 mm above the top; without the triangle it ran on at 1 ms). The
+// drop flies ballistically until it meets water again.
 // A triangle whose three edges were edges of the previous mesh was water a step ago: its limit
 // is keep_factor times larger (hysteresis: a crest or a thinning film stretched a little past
 // the limit stays water, a new triangle must pass the limit itself; U24 at dx 0.2 m lost

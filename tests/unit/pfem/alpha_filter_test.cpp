@@ -134,6 +134,20 @@ TEST(AlphaFilter, FilterKeepsTheAcceptedSubset) {
   EXPECT_EQ(kept[0], (Triangle{0, 1, 2}));
 }
 
+TEST(AlphaFilter, ALoneDropOnAWallFliesFree) {
+  // Wet wall nodes 0, 1 on a box top; fluid node 2 half a spacing above them is a drop, node 3
+  // beside it at first: with it, 2 is in two triangles and both stay water.
+  const std::vector<Vec2> x{{0, 0}, {1, 0}, {0.5, 0.5}, {1.5, 0.5}};
+  const std::vector<Vec2> v(4, Vec2::Zero());
+  const std::vector<std::uint8_t> wall{1, 1, 0, 0}, surface{0, 0, 1, 1}, wet{1, 1, 0, 0};
+  const NodeFlags flags{wall, surface, wet};
+  const std::vector<Triangle> pair{{0, 1, 2}, {1, 3, 2}};
+  EXPECT_EQ(alpha_filter(pair, x, v, flags, 1.0, AlphaRules{}).size(), 2u);
+  const std::vector<Triangle> drop{{0, 1, 2}};
+  EXPECT_TRUE(keep_triangle(drop[0], x, v, flags, 1.0, AlphaRules{})) << "the triangle passes every rule alone";
+  EXPECT_TRUE(alpha_filter(drop, x, v, flags, 1.0, AlphaRules{}).empty());
+}
+
 TEST(AlphaFilter, ASteepWallAboveTheSurfaceStaysDry) {
   // The paddle's wall nodes one spacing apart (both wet) and a free-surface node at the water
   // line 1.5 h off the paddle: hanging under the edge it is rejected; at the edge's height or
