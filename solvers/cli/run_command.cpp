@@ -1,5 +1,7 @@
-// `twinflume run SCENE.toml --solver sph|pfem [--dx D] [--threads N] [--out DIR]`: runs a scene
-// and writes its run folder (default runs/<scene name>_<solver>_dx<dx>).
+// `twinflume run SCENE.toml --solver sph|pfem [--dx D] [--threads N] [--out DIR]
+//  [--restart-every MIN] [--stop-at T] [--resume]`: runs a scene and writes its run folder
+// (default runs/<scene name>_<solver>_dx<dx>). SPH runs keep a restart file there, so a run
+// killed or paused goes on with --resume (core/output/step_loop.hpp).
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,6 +22,9 @@ struct RunArgs {
   std::optional<double> dx;
   int threads = 0;
   std::string out;
+  double restart_every_min = 10;
+  std::optional<double> stop_at;
+  bool resume = false;
 };
 
 std::string default_out(const Scene& s, const std::string& solver) {
@@ -29,12 +34,21 @@ std::string default_out(const Scene& s, const std::string& solver) {
 }
 
 int run(const RunArgs& a) {
+  if (a.solver == "pfem" && (a.resume || a.stop_at)) {
+    std::cerr << "twinflume: error: --resume and --stop-at are for SPH runs: PFEM writes no restart "
+                 "file yet\n";
+    return kExitBadInput;
+  }
   const SceneInput input = read_scene(a.scene, a.dx);
   const std::string out = a.out.empty() ? default_out(input.scene, a.solver) : a.out;
   std::cerr << "twinflume: running " << input.scene.name << " with " << a.solver << " into "
             << out << "\n";
-  const int code = a.solver == "pfem" ? run_pfem(input.scene, out, a.threads)
-                                      : run_sph(input.scene, out, a.threads);
+  RestartPlan plan;
+  plan.every_wall_s = 60.0 * a.restart_every_min;
+  if (a.stop_at) plan.stop_at = *a.stop_at;
+  plan.resumed = a.resume;
+  const int code = a.solver == "pfem" ? run_pfem(input.scene, out, a.threads, plan)
+                                      : run_sph(input.scene, out, a.threads, plan);
   return code == 0 ? kExitOk : kExitRunFailed;
 }
 
@@ -52,6 +66,15 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "run folder (default runs/<scene>_<solver>_dx<dx>)");
+  cmd->add_option("--restart-every", args->restart_every_min,
+                  "SPH: write the folder's restart file (restart.h5) every MIN minutes of wall "
+                  "time, 0 never (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--stop-at", args->stop_at,
+                  "SPH: pause once the scene clock reaches T s (a restart file, status running)");
+  cmd->add_flag("--resume", args->resume,
+                "SPH: go on from the run folder's restart file (a killed or paused run of the same "
+                "scene file, dx, options and binary)");
 }
 
 }  // namespace tf::cli

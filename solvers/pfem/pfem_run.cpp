@@ -3,8 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -61,7 +63,9 @@ RunCounters counters_of(const pfem::PfemSimulation& sim, double loop_wall_s) {
 
 }  // namespace
 
-int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads) {
+int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, const RestartPlan& plan) {
+  if (plan.resumed || std::isfinite(plan.stop_at))
+    throw std::invalid_argument("PFEM runs cannot be paused or resumed yet: PFEM writes no restart file");
   if (threads > 0) omp_set_num_threads(threads);
   pfem::keep_freed_heap_memory();
   const int used_threads = omp_get_max_threads();
@@ -72,16 +76,14 @@ int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threa
                          {"time_s", "fluid_area_m2", "remesh_area_change_m2", "remesh_area_change_total_m2",
                           "nodes", "iterations", "remeshes"});
 
-  const OutputRates& rates = scene.output;
   const double t0 = scene.time.start;
-  Schedule gauges(t0, rates.gauge_hz), probes(t0, rates.probe_hz), series(t0, rates.series_hz);
-  SnapshotSchedule snapshots(rates, t0, scene.time.end);
+  RunSchedules due(scene);
   ProgressLine progress(t0, scene.time.end, "nodes");
   std::vector<double> row;
   const auto write_outputs = [&] {
     const double t = sim.time();
-    write_gauge_and_probe_rows(scene, sim, t, gauges, probes, folder);
-    if (series.due(t)) {
+    write_gauge_and_probe_rows(scene, sim, t, due.gauges, due.probes, folder);
+    if (due.series.due(t)) {
       const pfem::Diagnostics d = sim.diagnostics();
       row = {t, sim.dt(), d.fluid_area, d.kinetic, d.potential, d.front_x, d.max_speed};
       folder.series().write_row(row);
@@ -90,17 +92,18 @@ int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threa
              static_cast<double>(sim.last_iterations()), static_cast<double>(sim.remeshes())};
       remesh.write_row(row);
     }
-    if (snapshots.due(t)) write_snapshot(folder.snapshots(), sim);
+    if (due.snapshots.due(t)) write_snapshot(folder.snapshots(), sim);
   };
 
-  const std::optional<RunCounters> final_counters = run_step_loop<pfem::PfemSimulation>(
+  const LoopEnd end = run_step_loop<pfem::PfemSimulation>(
       {"pfem", sim, folder, progress, [&] { return sim.step(); }, write_outputs,
        [&] { return sim.nodes().size(); }, [&](double wall_s) { return counters_of(sim, wall_s); },
        [&] { remesh.flush(); }, [&](bool whole) { whole ? remesh.close() : remesh.close_incomplete(); }});
-  if (!final_counters) return 1;
-  std::cerr << "pfem: " << sim.nodes().size() << " nodes, " << final_counters->steps << " steps, "
-            << final_counters->extra["node_steps_per_s"].get<double>() << " node-steps/s, "
-            << final_counters->extra["mean_iterations_per_step"].get<double>() << " iterations/step on "
+  if (end.status != RunStatus::completed) return 1;
+  const RunCounters& c = end.counters;
+  std::cerr << "pfem: " << sim.nodes().size() << " nodes, " << c.steps << " steps, "
+            << c.extra.at("node_steps_per_s").get<double>() << " node-steps/s, "
+            << c.extra.at("mean_iterations_per_step").get<double>() << " iterations/step on "
             << used_threads << " threads\n";
   return 0;
 }

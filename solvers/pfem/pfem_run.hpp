@@ -9,13 +9,16 @@
 // retries, remesh_s, assembly_s, solve_s (wall-clock split of the step loop), last_dt_s,
 // remesh_area_change_fraction (the remeshes' share of the area drift, over the initial area).
 // Returns the exit code: 0 completed, 1 unstable or failed (the reason, step and time in the
-// manifest). threads <= 0: OpenMP default.
+// manifest). threads <= 0: OpenMP default. PFEM writes no restart file yet (its state holds the
+// mesh): plan.resumed or a finite plan.stop_at throws std::invalid_argument.
 #include <filesystem>
+
+#include "core/output/step_loop.hpp"
 
 namespace tf {
 
 struct Scene;
 
-int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads);
+int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, const RestartPlan& plan = {});
 
 }  // namespace tf

@@ -15,6 +15,7 @@
 #include "core/output/output_schedule.hpp"
 #include "core/output/progress_line.hpp"
 #include "core/output/run_folder.hpp"
+#include "core/output/run_start.hpp"
 #include "core/output/step_loop.hpp"
 #include "core/scene/scene.hpp"
 #include "core/waves/paddle_law.hpp"
@@ -61,7 +62,7 @@ double next_sample_time(double t, double t0, const OutputRates& rates) {
 
 }  // namespace
 
-int run_sph(const Scene& scene, const std::filesystem::path& out_dir, int threads) {
+int run_sph(const Scene& scene, const std::filesystem::path& out_dir, int threads, RestartPlan plan) {
   if (threads > 0) omp_set_num_threads(threads);
   const int used_threads = omp_get_max_threads();
 
@@ -70,32 +71,38 @@ int run_sph(const Scene& scene, const std::filesystem::path& out_dir, int thread
 
   nlohmann::json numerics = to_json(scene.sph);
   numerics["derived"] = sph::to_json(sim.numerics());
-  RunFolder folder(out_dir, scene, "sph", numerics, used_threads);
+  const std::unique_ptr<RunFolder> folder_ptr =
+      open_run_folder(out_dir, scene, "sph", numerics, used_threads, sim, plan);
+  RunFolder& folder = *folder_ptr;
 
   const OutputRates& rates = scene.output;
   const double t0 = scene.time.start;
-  Schedule gauges(t0, rates.gauge_hz), probes(t0, rates.probe_hz), series(t0, rates.series_hz);
-  SnapshotSchedule snapshots(rates, t0, scene.time.end);
-  ProgressLine progress(t0, scene.time.end, "particles");
+  RunSchedules due(scene);
+  if (plan.resumed) due.pass(sim.time());
+  ProgressLine progress(sim.time(), scene.time.end, "particles");
   std::vector<double> row;
   const auto write_outputs = [&] {
     const double t = sim.time();
-    write_gauge_and_probe_rows(scene, sim, t, gauges, probes, folder);
-    if (series.due(t)) {
+    write_gauge_and_probe_rows(scene, sim, t, due.gauges, due.probes, folder);
+    if (due.series.due(t)) {
       const sph::Diagnostics d = sim.diagnostics();
       row = {t, sim.dt(), d.fluid_amount, d.kinetic, d.potential, d.front_x, d.max_speed};
       folder.series().write_row(row);
     }
-    if (snapshots.due(t)) write_snapshot(folder.snapshots(), sim);
+    if (due.snapshots.due(t)) write_snapshot(folder.snapshots(), sim);
   };
 
-  const std::optional<RunCounters> final_counters = run_step_loop<sph::SphSimulation>(
-      {"sph", sim, folder, progress, [&] { return sim.step(next_sample_time(sim.time(), t0, rates)); },
-       write_outputs, [&] { return sim.fluid().size(); },
-       [&](double wall_s) { return counters_of(sim, wall_s); }});
-  if (!final_counters) return 1;
-  std::cerr << "sph: " << final_counters->n_fluid << " fluid particles, " << final_counters->steps
-            << " steps, " << final_counters->extra["fluid_particle_steps_per_s"].get<double>()
+  StepLoop<sph::SphSimulation> loop{"sph", sim, folder, progress,
+                                    [&] { return sim.step(next_sample_time(sim.time(), t0, rates)); },
+                                    write_outputs, [&] { return sim.fluid().size(); },
+                                    [&](double wall_s) { return counters_of(sim, wall_s); }};
+  loop.save_state = [&](RestartWriter& out) { sim.save(out); };
+  loop.restart = plan;
+  const LoopEnd end = run_step_loop(loop);
+  if (end.status == RunStatus::running) return 0;  // paused, resumable
+  if (end.status != RunStatus::completed) return 1;
+  std::cerr << "sph: " << end.counters.n_fluid << " fluid particles, " << end.counters.steps
+            << " steps, " << end.counters.extra["fluid_particle_steps_per_s"].get<double>()
             << " fluid particle-steps/s on " << used_threads << " threads\n";
   return 0;
 }

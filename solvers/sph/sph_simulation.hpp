@@ -25,6 +25,8 @@
 
 namespace tf {
 class PaddleLaw;
+class RestartReader;
+class RestartWriter;
 }
 
 namespace tf::sph {
@@ -71,7 +73,15 @@ public:
   double probe_pressure(const PressureProbe& probe) const;
   Diagnostics diagnostics() const;
 
+  // The state a restart file keeps (core/output/restart_file.hpp): particles, clock, paddle,
+  // the last step's rates and the guard's reference; restore() reads it back into a simulation
+  // made from the same scene, which then steps on as the saved one would (sph_restart.cpp).
+  void save(RestartWriter& out) const;
+  void restore(const RestartReader& in);
+
 private:
+  template <class Self, class Visit>
+  static void visit_state(Self& self, Visit&& visit);
   void sort_particles();
   void evaluate_rates();
   double choose_dt() const;

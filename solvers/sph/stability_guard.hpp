@@ -30,6 +30,7 @@ public:
   StabilityGuard(const SphOptions& options, const SphNumerics& numerics)
       : options_(options), numerics_(numerics) {}
   void set_initial_volume(double v) { initial_volume_ = v; }
+  double initial_volume() const { return initial_volume_; }
   // Inside the flume: between its end walls and above its bed's wall layers. The flume has no
   // lid: spray above the walls falls back and is not a failure (the neighbour grid clamps it
   // into its top row of cells).

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <set>
+#include <system_error>
 #include <stdexcept>
 #include <utility>
 
@@ -22,6 +23,12 @@ void check_columns(const std::vector<std::string>& columns) {
   }
 }
 
+std::string header_of(const std::vector<std::string>& columns) {
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  return header + "\n";
+}
+
 }  // namespace
 
 CsvSeriesWriter::CsvSeriesWriter(std::filesystem::path path, std::vector<std::string> columns)
@@ -31,10 +38,33 @@ CsvSeriesWriter::CsvSeriesWriter(std::filesystem::path path, std::vector<std::st
   const auto part = part_path();
   out_ = std::fopen(part.c_str(), "w");
   if (!out_) throw std::runtime_error("cannot create " + part.string() + ": " + std::strerror(errno));
-  for (std::size_t i = 0; i < columns_.size(); ++i)
-    std::fprintf(out_, "%s%s", i ? "," : "", columns_[i].c_str());
-  std::fputc('\n', out_);
+  std::fputs(header_of(columns_).c_str(), out_);
   flush();
+}
+
+CsvSeriesWriter::CsvSeriesWriter(std::filesystem::path path, std::vector<std::string> columns,
+                                 std::uintmax_t bytes)
+    : path_(std::move(path)), columns_(std::move(columns)) {
+  check_columns(columns_);
+  const auto part = part_path();
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(part, error);
+  if (error || size < bytes)
+    throw std::runtime_error("cannot resume " + part.string() + ": " +
+                             (error ? "it is missing" : "it is shorter than at the restart (" +
+                                                            std::to_string(size) + " < " +
+                                                            std::to_string(bytes) + " bytes)"));
+  std::filesystem::resize_file(part, bytes);
+  out_ = std::fopen(part.c_str(), "r+");
+  if (!out_) throw std::runtime_error("cannot open " + part.string() + ": " + std::strerror(errno));
+  const std::string header = header_of(columns_);
+  std::string first(header.size(), '\0');
+  const bool same = std::fread(first.data(), 1, first.size(), out_) == first.size() && first == header;
+  if (!same || std::fseek(out_, 0, SEEK_END) != 0) {
+    std::fclose(std::exchange(out_, nullptr));
+    throw std::runtime_error("cannot resume " + part.string() + ": its header is not " + header);
+  }
+  last_flush_ = std::chrono::steady_clock::now();
 }
 
 CsvSeriesWriter::~CsvSeriesWriter() {
@@ -66,6 +96,11 @@ void CsvSeriesWriter::flush() {
   if (std::fflush(out_) != 0 || std::ferror(out_))
     throw std::runtime_error("cannot write " + part_path().string() + ": " + std::strerror(errno));
   last_flush_ = std::chrono::steady_clock::now();
+}
+
+std::uintmax_t CsvSeriesWriter::bytes_written() {
+  flush();
+  return std::filesystem::file_size(part_path());
 }
 
 void CsvSeriesWriter::close_file() {

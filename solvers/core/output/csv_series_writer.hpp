@@ -3,6 +3,7 @@
 // leaves only the .part file, which no reader takes for a finished one. Rows are flushed to the
 // file at least once a second of wall time, and by flush().
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <span>
@@ -18,6 +19,10 @@ public:
   // removed, since this series replaces it. Throws std::runtime_error when the file cannot be
   // created.
   CsvSeriesWriter(std::filesystem::path path, std::vector<std::string> columns);
+  // Resumes a series a killed or paused run left as "<path>.part": cuts it back to `bytes` (its
+  // size at the restart, bytes_written()) and appends from there. Throws std::runtime_error
+  // naming the file when it is missing or shorter, or its header is not these columns.
+  CsvSeriesWriter(std::filesystem::path path, std::vector<std::string> columns, std::uintmax_t bytes);
   ~CsvSeriesWriter();  // closes (renames) if still open
   CsvSeriesWriter(const CsvSeriesWriter&) = delete;
   CsvSeriesWriter& operator=(const CsvSeriesWriter&) = delete;
@@ -27,6 +32,8 @@ public:
   // Throws std::logic_error after close.
   void write_row(std::span<const double> values);
   void flush();
+  // The size of the .part file after a flush(): the position a resumed run cuts back to.
+  std::uintmax_t bytes_written();
   // Closes the file and renames "<path>.part" to <path>; does nothing when already closed.
   void close();
   // Closes the file but leaves it as "<path>.part" (a run that failed); nothing when closed.

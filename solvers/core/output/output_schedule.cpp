@@ -23,4 +23,17 @@ bool SnapshotSchedule::due(double t) {
   return any;
 }
 
+RunSchedules::RunSchedules(const Scene& scene)
+    : gauges(scene.time.start, scene.output.gauge_hz),
+      probes(scene.time.start, scene.output.probe_hz),
+      series(scene.time.start, scene.output.series_hz),
+      snapshots(scene.output, scene.time.start, scene.time.end) {}
+
+void RunSchedules::pass(double t) {
+  gauges.due(t);
+  probes.due(t);
+  series.due(t);
+  snapshots.due(t);
+}
+
 }  // namespace tf

@@ -29,4 +29,13 @@ private:
   std::size_t k_ = 0;
 };
 
+// The four schedules of a run's outputs, on the scene's rates from its start.
+struct RunSchedules {
+  explicit RunSchedules(const Scene& scene);
+  Schedule gauges, probes, series;
+  SnapshotSchedule snapshots;
+  // Marks the samples up to t as written: a resumed run wrote them before its restart.
+  void pass(double t);
+};
+
 }  // namespace tf

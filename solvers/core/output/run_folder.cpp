@@ -49,32 +49,60 @@ const std::vector<std::string>& series_columns() {
 
 RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
                      nlohmann::json numerics, int threads)
+    : RunFolder(std::move(dir), scene, std::move(solver), std::move(numerics), threads, nullptr) {}
+
+RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
+                     nlohmann::json numerics, int threads, const nlohmann::json& resume)
+    : RunFolder(std::move(dir), scene, std::move(solver), std::move(numerics), threads, &resume) {}
+
+RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
+                     nlohmann::json numerics, int threads, const nlohmann::json* resume)
     : dir_(std::move(dir)),
       wall_start_(std::chrono::steady_clock::now()),
       cpu_start_s_(process_cpu_seconds()),
       time_start_s_(scene.time.start) {
-  base_ = {
-      {"solver", std::move(solver)},
+  base_ = run_identity(scene, solver, numerics);
+  base_.update({
       {"scene", scene.file.string()},
-      {"scene_sha256", scene_digest(scene)},
       {"scene_name", scene.name},
       {"benchmark", scene.benchmark},
-      {"numerics", std::move(numerics)},
-      {"dx", scene.dx},
       {"time_start_s", scene.time.start},
       {"time_end_s", scene.time.end},
       {"threads", threads},
-      {"commit", build_commit()},
       {"host", host_name()},
       {"started_utc", utc_now_iso8601()},
       {"twinflume_version", TWINFLUME_VERSION},
-  };
+  });
   std::filesystem::create_directories(dir_);
+  const auto gauge_columns = time_and(names_of(scene.gauges));
+  const auto probe_columns = time_and(names_of(scene.probes));
   try {
-    gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", time_and(names_of(scene.gauges)));
-    probes_ = std::make_unique<CsvSeriesWriter>(dir_ / "probes.csv", time_and(names_of(scene.probes)));
-    series_ = std::make_unique<CsvSeriesWriter>(dir_ / "series.csv", series_columns());
-    snapshots_ = std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf");
+    if (resume) {
+      const nlohmann::json& r = *resume;
+      std::uintmax_t gauges_bytes = 0, probes_bytes = 0, series_bytes = 0;
+      try {
+        base_["started_utc"] = r.at("started_utc");
+        wall_before_s_ = r.at("wall_s").get<double>();
+        cpu_before_s_ = r.at("cpu_s").get<double>();
+        restarts_ = r.at("restarts").get<int>() + 1;
+        gauges_bytes = r.at("gauges_bytes").get<std::uintmax_t>();
+        probes_bytes = r.at("probes_bytes").get<std::uintmax_t>();
+        series_bytes = r.at("series_bytes").get<std::uintmax_t>();
+      } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error("cannot resume " + dir_.string() + ": bad restart state (" + e.what() + ")");
+      }
+      gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", gauge_columns, gauges_bytes);
+      probes_ = std::make_unique<CsvSeriesWriter>(dir_ / "probes.csv", probe_columns, probes_bytes);
+      series_ = std::make_unique<CsvSeriesWriter>(dir_ / "series.csv", series_columns(), series_bytes);
+      snapshots_ = std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf",
+                                                    r.value("snapshots", nlohmann::json()));
+    } else {
+      std::filesystem::remove(restart_path());  // of an earlier run in this folder
+      gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", gauge_columns);
+      probes_ = std::make_unique<CsvSeriesWriter>(dir_ / "probes.csv", probe_columns);
+      series_ = std::make_unique<CsvSeriesWriter>(dir_ / "series.csv", series_columns());
+      snapshots_ = std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf");
+    }
     write_manifest(manifest(RunStatus::running, "", 0, last_counters_));
   } catch (...) {
     abandon_outputs();  // no output of a run that never started may look complete
@@ -97,6 +125,39 @@ void RunFolder::checkpoint(const RunCounters& counters) {
   for (auto* csv : {gauges_.get(), probes_.get(), series_.get()}) csv->flush();
   write_manifest(m);
   last_counters_ = counters;
+}
+
+void RunFolder::suspend(const std::string& reason, const RunCounters& counters) {
+  if (finished_) throw std::logic_error("RunFolder::suspend after finish");
+  const auto m = manifest(RunStatus::running, reason, 0, counters);
+  finished_ = true;
+  abandon_outputs();
+  write_manifest(m);
+}
+
+nlohmann::json RunFolder::restart_state() {
+  return {{"gauges_bytes", gauges_->bytes_written()},
+          {"probes_bytes", probes_->bytes_written()},
+          {"series_bytes", series_->bytes_written()},
+          {"snapshots", snapshots_->state()},
+          {"started_utc", base_.at("started_utc")},
+          {"wall_s", wall_before_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count()},
+          {"cpu_s", cpu_before_s_ + process_cpu_seconds() - cpu_start_s_},
+          {"restarts", restarts_}};
+}
+
+nlohmann::json run_identity(const Scene& scene, const std::string& solver, const nlohmann::json& numerics) {
+  return {{"solver", solver},
+          {"scene_sha256", scene_digest(scene)},
+          {"dx", scene.dx},
+          {"commit", build_commit()},
+          {"numerics", numerics}};
+}
+
+nlohmann::json RunFolder::identity() const {
+  nlohmann::json id;
+  for (const char* key : {"solver", "scene_sha256", "dx", "commit", "numerics"}) id[key] = base_.at(key);
+  return id;
 }
 
 void RunFolder::finish(RunStatus status, const std::string& reason, double failure_time_s,
@@ -124,6 +185,7 @@ void RunFolder::finish(RunStatus status, const std::string& reason, double failu
   for (auto* csv : {gauges_.get(), probes_.get(), series_.get()})
     attempt([&] { complete_series ? csv->close() : csv->close_incomplete(); });
   attempt([&] { snapshots_->close(); });
+  attempt([&] { std::filesystem::remove(restart_path()); });
   m = final_manifest();  // wall, CPU and memory figures after the closing
   attempt([&] { write_manifest(m); });
   if (error) std::rethrow_exception(error);
@@ -144,8 +206,9 @@ nlohmann::json RunFolder::manifest(RunStatus status, const std::string& reason,
   m["n_wall"] = counters.n_wall;
   m["steps"] = counters.steps;
   m["sim_time_s"] = counters.sim_time_s;
-  m["wall_s"] = wall_s;
-  m["cpu_s"] = process_cpu_seconds() - cpu_start_s_;
+  m["wall_s"] = wall_before_s_ + wall_s;
+  m["cpu_s"] = cpu_before_s_ + process_cpu_seconds() - cpu_start_s_;
+  m["restarts"] = restarts_;
   m["peak_rss_mb"] = peak_rss_mb();
   m["updated_utc"] = utc_now_iso8601();
   m["finished_utc"] = nullptr;

@@ -21,7 +21,10 @@
 //   peak_rss_mb (of the process),
 //   commit (git HEAD of the source tree, "-dirty" with local changes, "unknown" without git),
 //   host, started_utc, updated_utc, finished_utc (null until finished; ISO 8601 UTC),
-//   twinflume_version.
+//   twinflume_version, restarts (how many times the run was resumed from its restart file; wall_s
+//   and cpu_s then sum every part up to its last restart, started_utc is the first part's).
+// restart.h5 (restart_file.hpp) holds the state of a run that is running or paused, so that
+// `twinflume run --resume` goes on from it; a finished run has none.
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -56,6 +59,12 @@ public:
   // filled in (numerics_json.hpp). Throws std::runtime_error when a file cannot be made.
   RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
             nlohmann::json numerics, int threads);
+  // Resumes the folder of a killed or paused run from the `folder` part of its restart file's
+  // meta (restart_state()): the CSV series are cut back to their rows at the restart and
+  // appended, snapshots written after it are dropped. Throws std::runtime_error when an output
+  // cannot be resumed.
+  RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
+            nlohmann::json numerics, int threads, const nlohmann::json& resume);
   ~RunFolder();  // an unfinished folder is finished as "failed" ("run ended without a status")
 
   CsvSeriesWriter& gauges() { return *gauges_; }
@@ -74,11 +83,23 @@ public:
   void finish(RunStatus status, const std::string& reason, double failure_time_s,
               const RunCounters& counters);
 
+  // Leaves the run resumable: the manifest says running with `reason`, the CSV series stay
+  // .part files (flushed), and the folder counts as finished for the destructor.
+  void suspend(const std::string& reason, const RunCounters& counters);
+  // The outputs' positions now (after flushing them), the figures so far: what a restart file
+  // keeps for the constructor that resumes.
+  nlohmann::json restart_state();
+  // The keys that name this run for a restart (solver, scene_sha256, dx, commit, numerics).
+  nlohmann::json identity() const;
+
   const std::filesystem::path& dir() const { return dir_; }
+  std::filesystem::path restart_path() const { return dir_ / "restart.h5"; }
 
 private:
   nlohmann::json manifest(RunStatus status, const std::string& reason, double failure_time_s,
                           const RunCounters& counters) const;
+  RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
+            nlohmann::json numerics, int threads, const nlohmann::json* resume);
   void write_manifest(const nlohmann::json& m) const;
   void abandon_outputs() noexcept;  // closes every output, leaving the CSVs as .part
 
@@ -86,12 +107,18 @@ private:
   nlohmann::json base_;  // fixed part of the manifest
   std::chrono::steady_clock::time_point wall_start_;
   double cpu_start_s_ = 0;
+  double wall_before_s_ = 0, cpu_before_s_ = 0;  // of the parts before a resume
+  int restarts_ = 0;
   double time_start_s_ = 0;    // scene clock at the start of the run
   RunCounters last_counters_;  // of the last checkpoint, for a run that ends without finish()
   bool finished_ = false;
   std::unique_ptr<CsvSeriesWriter> gauges_, probes_, series_;
   std::unique_ptr<SnapshotWriter> snapshots_;
 };
+
+// The keys that name a run for a restart: solver, scene_sha256, dx, commit (this binary's),
+// numerics. RunFolder::identity() gives its run's.
+nlohmann::json run_identity(const Scene& scene, const std::string& solver, const nlohmann::json& numerics);
 
 // Column names of series.csv, in order.
 const std::vector<std::string>& series_columns();

@@ -6,35 +6,16 @@
 #include <charconv>
 #include <cstdio>
 #include <set>
+#include <string_view>
+#include <system_error>
 #include <stdexcept>
 #include <utility>
 
-#include <hdf5.h>
-
 #include "core/output/atomic_file.hpp"
+#include "core/output/h5_handle.hpp"
 
 namespace tf {
 namespace {
-
-// An HDF5 identifier closed by its own close function.
-class H5Handle {
-public:
-  H5Handle(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), closer_(closer) {
-    if (id_ < 0) throw std::runtime_error("HDF5: cannot " + what);
-  }
-  ~H5Handle() { closer_(id_); }
-  H5Handle(const H5Handle&) = delete;
-  H5Handle& operator=(const H5Handle&) = delete;
-  hid_t get() const { return id_; }
-
-private:
-  hid_t id_;
-  herr_t (*closer_)(hid_t);
-};
-
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
-}
 
 constexpr hsize_t kZeroChunk = 1 << 16;  // elements per chunk of the compressed z dataset
 
@@ -141,6 +122,31 @@ struct SnapshotEntry {
   std::vector<std::pair<std::string, int>> fields;  // name, components
 };
 
+void to_json(nlohmann::json& j, const SnapshotEntry& e) {
+  j = {{"group", e.group}, {"time", e.time}, {"n_points", e.n_points}, {"fields", e.fields}};
+  j["n_triangles"] = e.n_triangles ? nlohmann::json(*e.n_triangles) : nlohmann::json(nullptr);
+}
+
+void from_json(const nlohmann::json& j, SnapshotEntry& e) {
+  j.at("group").get_to(e.group);
+  j.at("time").get_to(e.time);
+  j.at("n_points").get_to(e.n_points);
+  j.at("fields").get_to(e.fields);
+  const auto& m = j.at("n_triangles");
+  e.n_triangles = m.is_null() ? std::nullopt : std::optional<std::size_t>(m.get<std::size_t>());
+}
+
+// The index of a group named snapshot_NNNNNN, or -1 for any other name.
+long snapshot_index(const char* name) {
+  long index = -1;
+  const std::string_view s(name);
+  constexpr std::string_view kPrefix = "snapshot_";
+  if (!s.starts_with(kPrefix)) return -1;
+  const auto digits = s.substr(kPrefix.size());
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  return error == std::errc() && end == digits.data() + digits.size() ? index : -1;
+}
+
 // Writes the XML of one snapshot's grid; `depth` is the nesting level for indentation.
 class GridXml {
 public:
@@ -216,6 +222,43 @@ SnapshotWriter::SnapshotWriter(std::filesystem::path h5_path, std::filesystem::p
   std::filesystem::remove(impl_->xdmf_path);
   impl_->file = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (impl_->file < 0) throw std::runtime_error("HDF5: cannot create " + h5_path.string());
+}
+
+SnapshotWriter::SnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path,
+                               const nlohmann::json& state)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->xdmf_path = std::move(xdmf_path);
+  try {
+    state.at("h5_ref").get_to(impl_->h5_ref);
+    state.at("next_index").get_to(impl_->next_index);
+    state.at("entries").get_to(impl_->entries);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("cannot resume " + h5_path.string() + ": bad restart state (" + e.what() + ")");
+  }
+  impl_->file = H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (impl_->file < 0) throw std::runtime_error("HDF5: cannot open " + h5_path.string() + " to resume it");
+  try {
+    std::vector<std::string> groups;
+    check(H5Literate(impl_->file, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr,
+                     [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+                       static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+                       return 0;
+                     },
+                     &groups),
+          "list the groups of " + h5_path.string());
+    for (const auto& name : groups)  // those written after the restart
+      if (snapshot_index(name.c_str()) >= impl_->next_index)
+        check(H5Ldelete(impl_->file, name.c_str(), H5P_DEFAULT), "delete " + name + " to resume");
+    count_ = static_cast<int>(impl_->entries.size());
+    impl_->write_index();
+  } catch (...) {
+    close();
+    throw;
+  }
+}
+
+nlohmann::json SnapshotWriter::state() const {
+  return {{"h5_ref", impl_->h5_ref}, {"next_index", impl_->next_index}, {"entries", impl_->entries}};
 }
 
 SnapshotWriter::~SnapshotWriter() { close(); }

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace tf {
 
 struct PointField {
@@ -34,6 +36,11 @@ public:
   // index is written with the first snapshot. Throws std::runtime_error when the file cannot be
   // created.
   SnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path);
+  // Resumes the file of a killed or paused run at its state() of the restart: snapshots
+  // written after it are deleted and the index rewritten. Throws std::runtime_error when the
+  // file cannot be opened or the state is malformed.
+  SnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path,
+                 const nlohmann::json& state);
   ~SnapshotWriter();
   SnapshotWriter(const SnapshotWriter&) = delete;
   SnapshotWriter& operator=(const SnapshotWriter&) = delete;
@@ -48,6 +55,8 @@ public:
                        std::span<const std::int32_t> triangles, const std::vector<PointField>& fields);
   void close();
   int count() const { return count_; }
+  // What a restart needs to resume this file: the snapshots written so far as the index lists them.
+  nlohmann::json state() const;
 
 private:
   void write(double time, std::span<const double> x, std::span<const double> y,

@@ -104,6 +104,46 @@ TEST(CsvSeriesWriter, ReplacesAFinishedFileOfAnEarlierRun) {
   EXPECT_FALSE(std::filesystem::exists(old));  // a new run never leaves an old complete file
 }
 
+TEST(CsvSeriesWriter, ResumesAtTheRestartsSize) {
+  TempDir tmp;
+  const auto file = tmp.path() / "gauges.csv";
+  std::uintmax_t at_restart = 0;
+  {
+    CsvSeriesWriter csv(file, {"time_s", "G1"});
+    csv.write_row(std::vector<double>{0.0, 1.0});
+    at_restart = csv.bytes_written();
+    csv.write_row(std::vector<double>{0.1, 2.0});  // after the restart: cut away on resume
+    csv.close_incomplete();
+  }
+  CsvSeriesWriter resumed(file, {"time_s", "G1"}, at_restart);
+  resumed.write_row(std::vector<double>{0.1, 3.0});
+  resumed.close();
+  const auto lines = read_lines(file);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "time_s,G1");
+  EXPECT_EQ(lines[1], "0,1");
+  EXPECT_EQ(lines[2], "0.1,3");
+}
+
+TEST(CsvSeriesWriter, ResumingAMissingShortOrOtherSeriesThrows) {
+  TempDir tmp;
+  const auto file = tmp.path() / "gauges.csv";
+  const auto error_of = [&](std::vector<std::string> columns, std::uintmax_t bytes) -> std::string {
+    try {
+      CsvSeriesWriter csv(file, std::move(columns), bytes);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of({"time_s", "G1"}, 10).find("missing"), std::string::npos);
+  tmp.write("gauges.csv.part", "time_s,G1\n0,1\n");
+  EXPECT_NE(error_of({"time_s", "G1"}, 100).find("shorter"), std::string::npos);
+  const std::string other = error_of({"time_s", "G2"}, 14);
+  EXPECT_NE(other.find("gauges.csv.part"), std::string::npos) << other;
+  EXPECT_NE(other.find("header"), std::string::npos) << other;
+}
+
 TEST(CsvSeriesWriter, UnwritableFolderThrows) {
   TempDir tmp;
   EXPECT_THROW(CsvSeriesWriter(tmp.path() / "missing" / "a.csv", {"time_s"}), std::runtime_error);

@@ -206,5 +206,42 @@ TEST(SnapshotWriter, RemovesTheIndexOfAnEarlierRun) {
   EXPECT_FALSE(std::filesystem::exists(stale));
 }
 
+TEST(SnapshotWriter, ResumesAtTheRestartsState) {
+  TempDir tmp;
+  const auto h5 = tmp.path() / "s.h5", xdmf = tmp.path() / "s.xdmf";
+  const std::vector<double> x{0.0, 1.0}, y{0.5, 0.5};
+  nlohmann::json at_restart;
+  std::string index_at_restart;
+  {
+    SnapshotWriter w(h5, xdmf);
+    w.write_points(0.0, x, y, {});
+    at_restart = w.state();
+    index_at_restart = read_text(xdmf);
+    w.write_points(1.0, x, y, {});  // after the restart: dropped on resume
+    w.write_points(2.0, x, y, {});
+  }
+  {
+    SnapshotWriter w(h5, xdmf, at_restart);
+    EXPECT_EQ(w.count(), 1);
+    EXPECT_EQ(read_text(xdmf), index_at_restart);
+    w.write_points(1.5, x, y, {});
+  }
+  const H5Reader r(h5);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.group_count(), 2u);
+  EXPECT_EQ(r.time_of("snapshot_000000"), 0.0);
+  EXPECT_EQ(r.time_of("snapshot_000001"), 1.5);
+  EXPECT_EQ(count_of(read_text(xdmf), "<Grid Name=\"snapshot_"), 2u);
+}
+
+TEST(SnapshotWriter, ResumingWithABadStateOrNoFileThrows) {
+  TempDir tmp;
+  EXPECT_THROW(SnapshotWriter(tmp.path() / "s.h5", tmp.path() / "s.xdmf", nlohmann::json::object()),
+               std::runtime_error);
+  EXPECT_THROW(SnapshotWriter(tmp.path() / "s.h5", tmp.path() / "s.xdmf",
+                              {{"h5_ref", "s.h5"}, {"next_index", 0}, {"entries", nlohmann::json::array()}}),
+               std::runtime_error);
+}
+
 }  // namespace
 }  // namespace tf
