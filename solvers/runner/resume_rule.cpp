@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "core/output/restart_file.hpp"
 
 namespace tf {
 namespace {
@@ -9,6 +13,18 @@ namespace {
 std::string text_of(const nlohmann::json& m, const char* key) {
   const auto it = m.find(key);
   return it != m.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+// The scene clock of the run folder's restart file, or nothing when there is none or it is
+// unreadable (the run is then made again).
+std::optional<double> restart_time_of(const std::filesystem::path& run_dir) {
+  if (!std::filesystem::exists(run_dir / "restart.h5")) return std::nullopt;
+  try {
+    const RestartReader restart(run_dir / "restart.h5");
+    return restart.meta().at("time_s").get<double>();
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace
@@ -37,12 +53,14 @@ RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs&
     return {RunVerdict::run, "manifest.json unreadable"};
   }
   const std::string status = text_of(m, "status");
-  if (status != "completed" && status != "unstable")
+  const std::optional<double> restart_time = status == "running" ? restart_time_of(run_dir) : std::nullopt;
+  if (status != "completed" && status != "unstable" && !restart_time)
     return {RunVerdict::run, "status " + (status.empty() ? std::string("missing") : status) +
-                                 (status == "running" ? " (the run was killed)" : "")};
-  for (const char* csv : {"gauges.csv", "probes.csv", "series.csv"})
-    if (!std::filesystem::exists(run_dir / csv))
-      return {RunVerdict::run, std::string(csv) + " missing (only its .part was written)"};
+                                 (status == "running" ? " (the run was killed) and no restart file" : "")};
+  if (!restart_time)
+    for (const char* csv : {"gauges.csv", "probes.csv", "series.csv"})
+      if (!std::filesystem::exists(run_dir / csv))
+        return {RunVerdict::run, std::string(csv) + " missing (only its .part was written)"};
   if (text_of(m, "scene_sha256") != expected.scene_sha256) return {RunVerdict::run, "the scene file changed"};
   if (text_of(m, "solver") != expected.solver) return {RunVerdict::run, "another solver"};
   if (!m.contains("dx") || !m["dx"].is_number() ||
@@ -52,6 +70,11 @@ RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs&
     return {RunVerdict::run, "made by commit " + text_of(m, "commit") + ", this is " + expected.commit};
   if (!numerics_match(expected.numerics, m.value("numerics", nlohmann::json())))
     return {RunVerdict::run, "the numerics changed"};
+  if (restart_time) {
+    std::ostringstream why;
+    why << "killed or paused, inputs unchanged: goes on from its restart at t = " << *restart_time << " s";
+    return {RunVerdict::resume, why.str()};
+  }
   return {RunVerdict::keep, status + ", inputs unchanged"};
 }
 

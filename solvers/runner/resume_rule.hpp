@@ -9,6 +9,9 @@
 // work tree with local changes ("<hash>-dirty"), an edit of the code alone does not rerun a run:
 // commit and build first, or delete the run folders. One sweep per output folder at a time (a run
 // another sweep is making says "running" and would be cleared).
+// A killed or paused run (status running) that left a restart file (restart.h5, SPH only) and
+// whose inputs match is resumed from it instead (`twinflume run --resume`), its outputs up to
+// the restart kept.
 #include <filesystem>
 #include <string>
 
@@ -24,7 +27,7 @@ struct RunInputs {
   std::string commit;       // build_commit() of this binary
 };
 
-enum class RunVerdict { keep, run };
+enum class RunVerdict { keep, resume, run };
 
 struct RunInspection {
   RunVerdict verdict = RunVerdict::run;

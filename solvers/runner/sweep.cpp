@@ -133,15 +133,21 @@ SweepResults run_sweep(const SweepOptions& o, std::ostream& progress) {
       progress << "[" << o.benchmark_dir.filename().string() << "] keep " << label(r) << ": " << verdict.why << "\n";
       continue;
     }
-    if (std::filesystem::exists(r.run_dir))
-      progress << "[" << o.benchmark_dir.filename().string() << "] rerun " << label(r) << " from scratch: "
-               << verdict.why << "\n";
-    std::filesystem::remove_all(r.run_dir);
-    std::filesystem::create_directories(r.run_dir.parent_path());
+    const bool resume = verdict.verdict == RunVerdict::resume;
+    if (resume) {
+      progress << "[" << o.benchmark_dir.filename().string() << "] resume " << label(r) << ": " << verdict.why << "\n";
+    } else {
+      if (std::filesystem::exists(r.run_dir))
+        progress << "[" << o.benchmark_dir.filename().string() << "] rerun " << label(r) << " from scratch: "
+                 << verdict.why << "\n";
+      std::filesystem::remove_all(r.run_dir);
+      std::filesystem::create_directories(r.run_dir.parent_path());
+    }
     to_run.push_back(i);
-    jobs.push_back({{o.executable.string(), "run", r.scene_file.string(), "--solver", r.solver, "--dx",
-                     number_text(r.dx), "--threads", std::to_string(o.threads), "--out", r.run_dir.string()},
-                    log_of(o, r)});
+    std::vector<std::string> args{o.executable.string(), "run", r.scene_file.string(), "--solver", r.solver, "--dx",
+                                  number_text(r.dx), "--threads", std::to_string(o.threads), "--out", r.run_dir.string()};
+    if (resume) args.push_back("--resume");
+    jobs.push_back({std::move(args), log_of(o, r)});
   }
 
   // The overall progress line, one per event.

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "../reference/temp_dir.hpp"
 #include "core/output/provenance.hpp"
+#include "core/output/restart_file.hpp"
 #include "run_folder_fixture.hpp"
 
 namespace tf {
@@ -48,25 +51,50 @@ TEST_F(ResumeRule, FailedOrMissingRunIsRun) {
   EXPECT_EQ(inspect_run(tmp_.path() / "never", expected_).verdict, RunVerdict::run);
 }
 
-TEST_F(ResumeRule, KilledRunIsRunAgain) {
-  // A child process writes part of a run and dies without finishing: no destructor runs, as
-  // when a sweep is killed. The folder holds .part files and a manifest saying running.
-  const auto dir = tmp_.path() / "killed";
+// A child process writes part of a run and dies without finishing: no destructor runs, as when
+// a sweep is killed. The folder holds .part files and a manifest saying running; with
+// restart_at, also a restart file of that scene clock.
+std::filesystem::path killed_run(const std::filesystem::path& dir, const Scene& scene,
+                                 std::optional<double> restart_at) {
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
-    RunFolder f(dir, scene_, "sph", to_json(scene_.sph), 1);
-    testing::write_rows(f, scene_, [](std::size_t, double) { return 0.0; }, 0.0);
-    f.checkpoint(testing::counters_of(scene_));
+    RunFolder f(dir, scene, "sph", to_json(scene.sph), 1);
+    testing::write_rows(f, scene, [](std::size_t, double) { return 0.0; }, 0.0);
+    f.checkpoint(testing::counters_of(scene));
+    if (restart_at) {
+      RestartWriter out(f.restart_path());
+      out.commit({{"time_s", *restart_at}});
+    }
     _exit(0);
   }
   int status = 0;
   waitpid(pid, &status, 0);
+  return dir;
+}
+
+TEST_F(ResumeRule, KilledRunIsRunAgain) {
+  const auto dir = killed_run(tmp_.path() / "killed", scene_, std::nullopt);
   ASSERT_TRUE(std::filesystem::exists(dir / "gauges.csv.part"));
   ASSERT_FALSE(std::filesystem::exists(dir / "gauges.csv"));
   const RunInspection i = inspect_run(dir, expected_);
   EXPECT_EQ(i.verdict, RunVerdict::run);
   EXPECT_NE(i.why.find("running"), std::string::npos) << i.why;
+}
+
+TEST_F(ResumeRule, KilledRunWithARestartFileIsResumed) {
+  const auto dir = killed_run(tmp_.path() / "killed", scene_, 1.25);
+  const RunInspection i = inspect_run(dir, expected_);
+  EXPECT_EQ(i.verdict, RunVerdict::resume);
+  EXPECT_NE(i.why.find("t = 1.25 s"), std::string::npos) << i.why;
+  RunInputs e = expected_;
+  e.dx = 0.025;
+  EXPECT_EQ(inspect_run(dir, e).verdict, RunVerdict::run);  // another run: made from scratch
+}
+
+TEST_F(ResumeRule, AnUnreadableRestartFileIsRunAgain) {
+  const auto dir = killed_run(tmp_.path() / "killed", scene_, std::nullopt);
+  tmp_.write("killed/restart.h5", "not HDF5");
+  EXPECT_EQ(inspect_run(dir, expected_).verdict, RunVerdict::run);
 }
 
 TEST_F(ResumeRule, CompletedManifestWithPartFileIsRunAgain) {
