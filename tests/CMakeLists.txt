@@ -24,7 +24,8 @@ twinflume_unit_tests(output hdf5::hdf5)  # snapshot_writer_test reads the file b
 # provenance_test runs cmake/BuildCommit.cmake on a scratch repository.
 target_compile_definitions(provenance_test PRIVATE TWINFLUME_CMAKE_COMMAND="${CMAKE_COMMAND}")
 twinflume_unit_tests(sph twinflume_core hdf5::hdf5)  # sph_restart_test reads snapshots back
-twinflume_unit_tests(pfem twinflume_core OpenMP::OpenMP_CXX)  # inline_openmp_regions_test opens regions
+# inline_openmp_regions_test opens regions; pfem_restart_test reads snapshots back
+twinflume_unit_tests(pfem twinflume_core OpenMP::OpenMP_CXX hdf5::hdf5)
 twinflume_unit_tests(metrics)
 twinflume_unit_tests(runner)
 

@@ -1,7 +1,7 @@
 // `twinflume run SCENE.toml --solver sph|pfem [--dx D] [--threads N] [--out DIR]
 //  [--restart-every MIN] [--stop-at T] [--resume]`: runs a scene and writes its run folder
-// (default runs/<scene name>_<solver>_dx<dx>). SPH runs keep a restart file there, so a run
-// killed or paused goes on with --resume (core/output/step_loop.hpp).
+// (default runs/<scene name>_<solver>_dx<dx>). A run keeps a restart file there, so one killed
+// or paused goes on with --resume (core/output/step_loop.hpp).
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -34,11 +34,6 @@ std::string default_out(const Scene& s, const std::string& solver) {
 }
 
 int run(const RunArgs& a) {
-  if (a.solver == "pfem" && (a.resume || a.stop_at)) {
-    std::cerr << "twinflume: error: --resume and --stop-at are for SPH runs: PFEM writes no restart "
-                 "file yet\n";
-    return kExitBadInput;
-  }
   const SceneInput input = read_scene(a.scene, a.dx);
   const std::string out = a.out.empty() ? default_out(input.scene, a.solver) : a.out;
   std::cerr << "twinflume: running " << input.scene.name << " with " << a.solver << " into "
@@ -67,13 +62,13 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "run folder (default runs/<scene>_<solver>_dx<dx>)");
   cmd->add_option("--restart-every", args->restart_every_min,
-                  "SPH: write the folder's restart file (restart.h5) every MIN minutes of wall "
-                  "time, 0 never (default 10)")
+                  "write the folder's restart file (restart.h5) every MIN minutes of wall time, 0 "
+                  "never (default 10)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--stop-at", args->stop_at,
-                  "SPH: pause once the scene clock reaches T s (a restart file, status running)");
+                  "pause once the scene clock reaches T s (a restart file, status running)");
   cmd->add_flag("--resume", args->resume,
-                "SPH: go on from the run folder's restart file (a killed or paused run of the same "
+                "go on from the run folder's restart file (a killed or paused run of the same "
                 "scene file, dx, options and binary)");
 }
 

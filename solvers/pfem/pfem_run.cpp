@@ -3,10 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <optional>
-#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "core/output/output_schedule.hpp"
 #include "core/output/progress_line.hpp"
 #include "core/output/run_folder.hpp"
+#include "core/output/run_start.hpp"
 #include "core/output/step_loop.hpp"
 #include "core/scene/scene.hpp"
 #include "core/waves/paddle_law.hpp"
@@ -63,22 +63,31 @@ RunCounters counters_of(const pfem::PfemSimulation& sim, double loop_wall_s) {
 
 }  // namespace
 
-int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, const RestartPlan& plan) {
-  if (plan.resumed || std::isfinite(plan.stop_at))
-    throw std::invalid_argument("PFEM runs cannot be paused or resumed yet: PFEM writes no restart file");
+int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, RestartPlan plan) {
   if (threads > 0) omp_set_num_threads(threads);
   pfem::keep_freed_heap_memory();
   const int used_threads = omp_get_max_threads();
   std::unique_ptr<PaddleLaw> paddle = make_moving_paddle_law(scene);
   pfem::PfemSimulation sim(scene, std::move(paddle), used_threads);
-  RunFolder folder(out_dir, scene, "pfem", to_json(scene.pfem), used_threads);
-  CsvSeriesWriter remesh(folder.dir() / "remesh.csv",
-                         {"time_s", "fluid_area_m2", "remesh_area_change_m2", "remesh_area_change_total_m2",
-                          "nodes", "iterations", "remeshes"});
+  std::uint64_t remesh_bytes = 0;  // remesh.csv's size at the restart
+  const std::unique_ptr<RunFolder> folder_ptr = open_run_folder(
+      out_dir, scene, "pfem", to_json(scene.pfem), used_threads,
+      [&](const RestartReader& r) {
+        sim.restore(r);
+        RestartLoad{r}("remesh_csv_bytes", remesh_bytes);
+      },
+      plan);
+  RunFolder& folder = *folder_ptr;
+  const std::vector<std::string> remesh_columns{"time_s", "fluid_area_m2", "remesh_area_change_m2",
+                                                "remesh_area_change_total_m2", "nodes", "iterations", "remeshes"};
+  std::unique_ptr<CsvSeriesWriter> remesh_ptr =
+      plan.resumed ? std::make_unique<CsvSeriesWriter>(folder.dir() / "remesh.csv", remesh_columns, remesh_bytes)
+          : std::make_unique<CsvSeriesWriter>(folder.dir() / "remesh.csv", remesh_columns);
+  CsvSeriesWriter& remesh = *remesh_ptr;
 
-  const double t0 = scene.time.start;
   RunSchedules due(scene);
-  ProgressLine progress(t0, scene.time.end, "nodes");
+  if (plan.resumed) due.pass(sim.time());
+  ProgressLine progress(sim.time(), scene.time.end, "nodes");
   std::vector<double> row;
   const auto write_outputs = [&] {
     const double t = sim.time();
@@ -95,10 +104,18 @@ int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threa
     if (due.snapshots.due(t)) write_snapshot(folder.snapshots(), sim);
   };
 
-  const LoopEnd end = run_step_loop<pfem::PfemSimulation>(
-      {"pfem", sim, folder, progress, [&] { return sim.step(); }, write_outputs,
-       [&] { return sim.nodes().size(); }, [&](double wall_s) { return counters_of(sim, wall_s); },
-       [&] { remesh.flush(); }, [&](bool whole) { whole ? remesh.close() : remesh.close_incomplete(); }});
+  StepLoop<pfem::PfemSimulation> loop{
+      "pfem", sim, folder, progress, [&] { return sim.step(); }, write_outputs,
+      [&] { return sim.nodes().size(); }, [&](double wall_s) { return counters_of(sim, wall_s); },
+      [&] { remesh.flush(); }, [&](bool whole) { whole ? remesh.close() : remesh.close_incomplete(); }};
+  loop.save_state = [&](RestartWriter& out) {
+    sim.save(out);
+    RestartSave{out}("remesh_csv_bytes", std::uint64_t{remesh.bytes_written()});
+  };
+  loop.restartable = [&] { return sim.restartable(); };
+  loop.restart = plan;
+  const LoopEnd end = run_step_loop(loop);
+  if (end.status == RunStatus::running) return 0;  // paused, resumable
   if (end.status != RunStatus::completed) return 1;
   const RunCounters& c = end.counters;
   std::cerr << "pfem: " << sim.nodes().size() << " nodes, " << c.steps << " steps, "

@@ -9,8 +9,9 @@
 // retries, remesh_s, assembly_s, solve_s (wall-clock split of the step loop), last_dt_s,
 // remesh_area_change_fraction (the remeshes' share of the area drift, over the initial area).
 // Returns the exit code: 0 completed, 1 unstable or failed (the reason, step and time in the
-// manifest). threads <= 0: OpenMP default. PFEM writes no restart file yet (its state holds the
-// mesh): plan.resumed or a finite plan.stop_at throws std::invalid_argument.
+// manifest; 0 also for a run paused at plan.stop_at). threads <= 0: OpenMP default. A restart
+// file every plan.every_wall_s, taken at the first step after which it gives the same run
+// (PfemSimulation::restartable); plan.resumed: goes on from it (core/output/run_start.hpp).
 #include <filesystem>
 
 #include "core/output/step_loop.hpp"
@@ -19,6 +20,6 @@ namespace tf {
 
 struct Scene;
 
-int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, const RestartPlan& plan = {});
+int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, RestartPlan plan = {});
 
 }  // namespace tf

@@ -39,6 +39,8 @@
 
 namespace tf {
 class PaddleLaw;
+class RestartReader;
+class RestartWriter;
 }
 
 namespace tf::pfem {
@@ -99,7 +101,17 @@ public:
   double probe_pressure(const PressureProbe& probe) const;
   Diagnostics diagnostics() const;
 
+  // The state a restart file keeps (core/output/restart_file.hpp): nodes, mesh, clock, step
+  // cap, stall window and counters; restore() reads it back into a simulation made from the same
+  // scene (pfem_restart.cpp). The pressure factorisation is not kept: restartable() says when the
+  // next step makes a new one anyway, so a restart taken then gives the same run.
+  void save(RestartWriter& out) const;
+  void restore(const RestartReader& in);
+  bool restartable() const;
+
 private:
+  template <class Self, class Visit>
+  static void visit_state(Self& self, Visit&& visit);
   void remesh();
   bool mesh_needs_rebuild() const;
   void prepare_pressure_system();  // patches_, pressure_pattern_ and its analysis, once per mesh

@@ -25,6 +25,14 @@ public:
   // The reason to stop once a whole window has stalled, or nothing (always nothing for window 0).
   std::optional<std::string> verdict() const;
 
+  // Every field, as visit(name, field), for a restart file (pfem_restart.cpp).
+  template <class Self, class Visit>
+  static void visit_state(Self& self, Visit&& visit) {
+    visit("stall_taken", self.taken_), visit("stall_allowed", self.allowed_);
+    visit("stall_next", self.next_), visit("stall_filled", self.filled_);
+    visit("stall_taken_sum", self.taken_sum_), visit("stall_allowed_sum", self.allowed_sum_);
+  }
+
 private:
   std::vector<double> taken_, allowed_;  // ring buffers of the last window's steps
   std::size_t next_ = 0, filled_ = 0;

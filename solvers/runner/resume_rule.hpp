@@ -9,7 +9,7 @@
 // work tree with local changes ("<hash>-dirty"), an edit of the code alone does not rerun a run:
 // commit and build first, or delete the run folders. One sweep per output folder at a time (a run
 // another sweep is making says "running" and would be cleared).
-// A killed or paused run (status running) that left a restart file (restart.h5, SPH only) and
+// A killed or paused run (status running) that left a restart file (restart.h5) and
 // whose inputs match is resumed from it instead (`twinflume run --resume`), its outputs up to
 // the restart kept.
 #include <filesystem>

@@ -23,7 +23,3 @@ add_test(NAME cli.theory_U15
                  -DHEADER=time_s,WGA,WGB,WGC,WGD,WGE,WGF -P ${CMAKE_CURRENT_SOURCE_DIR}/theory_header.cmake)
 set_tests_properties(cli.theory_U15 PROPERTIES LABELS "unit;quick")
 
-# PFEM writes no restart file: asking it to pause or resume is bad input, said before any run.
-cli_test(run_pfem_resume_refused "--resume and --stop-at are for SPH runs"
-         run ${PROJECT_SOURCE_DIR}/tests/validation/pfem/hydrostatic_tank.toml --solver pfem --resume
-         --out ${CMAKE_CURRENT_BINARY_DIR}/pfem_resume)

@@ -16,6 +16,7 @@ hid_t memory_type(RestartElement e) {
     case RestartElement::u32: return H5T_NATIVE_UINT32;
     case RestartElement::i32: return H5T_NATIVE_INT32;
     case RestartElement::i64: return H5T_NATIVE_INT64;
+    case RestartElement::u64: return H5T_NATIVE_UINT64;
   }
   throw std::logic_error("unknown restart element type");
 }
@@ -27,6 +28,7 @@ hid_t file_type(RestartElement e) {
     case RestartElement::u32: return H5T_STD_U32LE;
     case RestartElement::i32: return H5T_STD_I32LE;
     case RestartElement::i64: return H5T_STD_I64LE;
+    case RestartElement::u64: return H5T_STD_U64LE;
   }
   throw std::logic_error("unknown restart element type");
 }
@@ -85,7 +87,9 @@ void RestartWriter::commit(const nlohmann::json& meta) {
 RestartReader::RestartReader(std::filesystem::path path) : path_(std::move(path)) {
   if (!std::filesystem::exists(path_))
     throw std::runtime_error("no restart file " + path_.string());
-  file_ = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5E_BEGIN_TRY {  // our message says what failed; HDF5's own error stack stays quiet
+    file_ = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  } H5E_END_TRY;
   if (file_ < 0) throw std::runtime_error("HDF5: cannot open the restart file " + path_.string());
   const hid_t file = static_cast<hid_t>(file_);
   try {

@@ -1,12 +1,14 @@
 #pragma once
 // A run's restart file (restart.h5 in its run folder): everything a killed or paused run needs
 // to go on exactly as if it had not stopped. One HDF5 file holding one dataset per named array
-// (float64, uint8, uint32, int32 or int64 after the element type; an enum as its underlying
+// (float64, uint8, uint32, int32, int64 or uint64 after the element type; an enum as its underlying
 // type) and a string attribute "meta" with a JSON text (which run it belongs to, the folder's
 // output positions). RestartWriter writes "<path>.tmp" and renames it onto <path> in commit(), so
 // a kill while writing leaves the previous restart file whole.
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -15,7 +17,7 @@
 
 namespace tf {
 
-enum class RestartElement { f64, u8, u32, i32, i64 };
+enum class RestartElement { f64, u8, u32, i32, i64, u64 };
 
 template <class T>
 constexpr RestartElement restart_element_of() {
@@ -29,11 +31,28 @@ constexpr RestartElement restart_element_of() {
     return RestartElement::u32;
   } else if constexpr (std::is_same_v<T, std::int32_t>) {
     return RestartElement::i32;
+  } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+    return RestartElement::u64;
   } else {
-    static_assert(std::is_same_v<T, std::int64_t>, "restart arrays hold double, uint8, uint32, int32 or int64");
+    static_assert(std::is_same_v<T, std::int64_t>, "restart arrays hold double, uint8, uint32, int32, int64 or uint64");
     return RestartElement::i64;
   }
 }
+
+// An array of fixed-size records (a triangle's 3 node indices, a 2-vector) is kept as the flat
+// array of their components: RestartRecord<T> names the component type and count. Given here for
+// std::array; a solver adds its own (PFEM: Eigen's 2-vectors).
+template <class T>
+struct RestartRecord {
+  static constexpr bool is_record = false;
+};
+
+template <class U, std::size_t K>
+struct RestartRecord<std::array<U, K>> {
+  static constexpr bool is_record = true;
+  using Component = U;
+  static constexpr std::size_t size = K;
+};
 
 class RestartWriter {
 public:
@@ -45,7 +64,13 @@ public:
 
   template <class T>
   void put(const std::string& name, const std::vector<T>& values) {
-    put_raw(name, restart_element_of<T>(), values.data(), values.size());
+    if constexpr (RestartRecord<T>::is_record) {
+      using R = RestartRecord<T>;
+      static_assert(sizeof(T) == R::size * sizeof(typename R::Component), "a record is its components");
+      put_raw(name, restart_element_of<typename R::Component>(), values.data(), values.size() * R::size);
+    } else {
+      put_raw(name, restart_element_of<T>(), values.data(), values.size());
+    }
   }
   // Throws std::invalid_argument for a name given twice, std::runtime_error when HDF5 fails.
   void put_raw(const std::string& name, RestartElement type, const void* data, std::size_t n);
@@ -68,8 +93,19 @@ public:
   const nlohmann::json& meta() const { return meta_; }
   template <class T>
   void get(const std::string& name, std::vector<T>& out) const {
-    out.resize(size_of(name, restart_element_of<T>()));
-    read_raw(name, restart_element_of<T>(), out.data());
+    if constexpr (RestartRecord<T>::is_record) {
+      using R = RestartRecord<T>;
+      const RestartElement e = restart_element_of<typename R::Component>();
+      const std::size_t n = size_of(name, e);
+      if (n % R::size != 0)
+        throw std::runtime_error(path_.string() + ": restart array '" + name + "' holds " +
+                                 std::to_string(n) + " values, not records of " + std::to_string(R::size));
+      out.resize(n / R::size);
+      read_raw(name, e, out.data());
+    } else {
+      out.resize(size_of(name, restart_element_of<T>()));
+      read_raw(name, restart_element_of<T>(), out.data());
+    }
   }
   // The number of elements of an array, std::runtime_error naming the file and the array when it
   // is missing or of another element type.

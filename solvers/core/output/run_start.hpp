@@ -3,6 +3,7 @@
 // the folder's restart file: its run must be this one (run_identity), the simulation takes its
 // state, and the folder's outputs are cut back to the restart (RunFolder's resuming constructor).
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,18 +16,19 @@
 
 namespace tf {
 
-// Simulation has restore(const RestartReader&). On resume, plan.loop_wall_before_s is set.
-// Throws std::runtime_error (naming the file) when there is no restart file or it belongs to
-// another run; nothing in the folder has changed then.
-template <class Simulation>
-std::unique_ptr<RunFolder> open_run_folder(const std::filesystem::path& dir, const Scene& scene,
-                                           const std::string& solver, const nlohmann::json& numerics,
-                                           int threads, Simulation& sim, RestartPlan& plan) {
+// restore: the simulation takes its state from the file (and the solver the positions of its own
+// outputs). On resume, plan.loop_wall_before_s is set. Throws std::runtime_error (naming the
+// file) when there is no restart file or it belongs to another run; nothing in the folder has
+// changed then.
+inline std::unique_ptr<RunFolder> open_run_folder(const std::filesystem::path& dir, const Scene& scene,
+                                                  const std::string& solver, const nlohmann::json& numerics,
+                                                  int threads, const std::function<void(const RestartReader&)>& restore,
+                                                  RestartPlan& plan) {
   if (!plan.resumed) return std::make_unique<RunFolder>(dir, scene, solver, numerics, threads);
   const RestartReader restart(dir / "restart.h5");
   const nlohmann::json& meta = restart.meta();
   check_restart_matches(restart.path(), meta, run_identity(scene, solver, numerics));
-  sim.restore(restart);
+  restore(restart);
   plan.loop_wall_before_s = meta.value("loop_wall_s", 0.0);
   std::cerr << "twinflume: resuming " << dir.string() << " at t = " << meta.value("time_s", 0.0)
             << " s, step " << meta.value("steps", 0L) << "\n";

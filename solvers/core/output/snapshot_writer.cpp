@@ -235,7 +235,9 @@ SnapshotWriter::SnapshotWriter(std::filesystem::path h5_path, std::filesystem::p
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("cannot resume " + h5_path.string() + ": bad restart state (" + e.what() + ")");
   }
-  impl_->file = H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5E_BEGIN_TRY {  // our message says what failed; HDF5's own error stack stays quiet
+    impl_->file = H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  } H5E_END_TRY;
   if (impl_->file < 0) throw std::runtime_error("HDF5: cannot open " + h5_path.string() + " to resume it");
   try {
     std::vector<std::string> groups;

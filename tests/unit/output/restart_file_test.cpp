@@ -1,10 +1,12 @@
-// The restart file keeps named arrays of each element type and a JSON meta to the bit; a
+// The restart file keeps named arrays of each element type (and of records, such as a
+// triangle's indices) and a JSON meta to the bit; a
 // missing or mistyped array is named in its error; a writer that never commits leaves the
 // previous file whole; a restart of another run is refused with the key that differs.
 #include "core/output/restart_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -40,6 +42,8 @@ TEST(RestartFile, KeepsEveryElementTypeAndTheMeta) {
   const std::vector<std::int64_t> steps{-1, 1LL << 40};
   const std::vector<Colour> colours{Colour::blue, Colour::red};
   const std::vector<std::int32_t> none;
+  const std::vector<std::array<std::int32_t, 3>> triangles{{0, 1, 2}, {2, 1, 3}};
+  const std::vector<std::uint64_t> bytes{1ULL << 63};
   {
     RestartWriter out(file);
     out.put("x", x);
@@ -47,6 +51,8 @@ TEST(RestartFile, KeepsEveryElementTypeAndTheMeta) {
     out.put("steps", steps);
     out.put("colours", colours);
     out.put("none", none);
+    out.put("triangles", triangles);
+    out.put("bytes", bytes);
     EXPECT_FALSE(std::filesystem::exists(file));  // only the .tmp until commit
     out.commit({{"time_s", 12.5}, {"solver", "sph"}});
   }
@@ -74,6 +80,17 @@ TEST(RestartFile, KeepsEveryElementTypeAndTheMeta) {
   std::vector<std::int32_t> none2{1, 2};
   in.get("none", none2);
   EXPECT_TRUE(none2.empty());
+  std::vector<std::array<std::int32_t, 3>> triangles2;
+  in.get("triangles", triangles2);
+  EXPECT_EQ(triangles2, triangles);
+  std::vector<std::int32_t> flat;
+  in.get("triangles", flat);  // a record array is its components
+  EXPECT_EQ(flat, (std::vector<std::int32_t>{0, 1, 2, 2, 1, 3}));
+  std::vector<std::array<std::int32_t, 4>> fours;
+  EXPECT_THROW(in.get("triangles", fours), std::runtime_error);  // 6 values are not records of 4
+  std::vector<std::uint64_t> bytes2;
+  in.get("bytes", bytes2);
+  EXPECT_EQ(bytes2, bytes);
 }
 
 TEST(RestartFile, MissingOrMistypedArraysAreNamed) {
