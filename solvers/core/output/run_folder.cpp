@@ -141,10 +141,16 @@ nlohmann::json RunFolder::restart_state() {
           {"series_bytes", series_->bytes_written()},
           {"snapshots", snapshots_->state()},
           {"started_utc", base_.at("started_utc")},
-          {"wall_s", wall_before_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count()},
-          {"cpu_s", cpu_before_s_ + process_cpu_seconds() - cpu_start_s_},
+          {"wall_s", wall_so_far_s()},
+          {"cpu_s", cpu_so_far_s()},
           {"restarts", restarts_}};
 }
+
+double RunFolder::wall_so_far_s() const {
+  return wall_before_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+}
+
+double RunFolder::cpu_so_far_s() const { return cpu_before_s_ + process_cpu_seconds() - cpu_start_s_; }
 
 nlohmann::json run_identity(const Scene& scene, const std::string& solver, const nlohmann::json& numerics) {
   return {{"solver", solver},
@@ -196,8 +202,6 @@ nlohmann::json RunFolder::manifest(RunStatus status, const std::string& reason,
   if (!counters.extra.is_object())
     throw std::invalid_argument("RunCounters::extra must be a JSON object");
   const bool failed = status == RunStatus::unstable || status == RunStatus::failed;
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   nlohmann::json m = base_;
   m["status"] = to_string(status);
   m["reason"] = reason;
@@ -206,8 +210,8 @@ nlohmann::json RunFolder::manifest(RunStatus status, const std::string& reason,
   m["n_wall"] = counters.n_wall;
   m["steps"] = counters.steps;
   m["sim_time_s"] = counters.sim_time_s;
-  m["wall_s"] = wall_before_s_ + wall_s;
-  m["cpu_s"] = cpu_before_s_ + process_cpu_seconds() - cpu_start_s_;
+  m["wall_s"] = wall_so_far_s();
+  m["cpu_s"] = cpu_so_far_s();
   m["restarts"] = restarts_;
   m["peak_rss_mb"] = peak_rss_mb();
   m["updated_utc"] = utc_now_iso8601();

@@ -101,6 +101,8 @@ private:
   RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
             nlohmann::json numerics, int threads, const nlohmann::json* resume);
   void write_manifest(const nlohmann::json& m) const;
+  double wall_so_far_s() const;  // of this part and the parts before a resume
+  double cpu_so_far_s() const;
   void abandon_outputs() noexcept;  // closes every output, leaving the CSVs as .part
 
   std::filesystem::path dir_;
