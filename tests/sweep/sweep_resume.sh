@@ -78,4 +78,15 @@ scene still 0.2  # shorter again, so the rerun is quick: the scene changed, so b
 grep -q 'rerun still sph dx0.02 from scratch: status running (the run was killed)' "$work/5.txt" \
   || { cat "$work/5.txt"; fail "the killed run must be rerun as killed"; }
 grep -q '"status": "completed"' "$out/runs/still/sph/dx0.02/manifest.json" || fail "the rerun did not complete"
+# A run paused at 0.2 s of 0.4 s, its restart file in the sweep's folder.
+scene still 0.4
+"$tf" run "$bench/still.toml" --solver sph --dx 0.02 --out "$out/runs/still/sph/dx0.02" --stop-at 0.2 \
+  > "$work/6.txt" 2>&1 || { cat "$work/6.txt"; fail "the paused run"; }
+[ -f "$out/runs/still/sph/dx0.02/restart.h5" ] || fail "a paused run must leave its restart file"
+"$tf" sweep "$bench" --set quick --jobs 2 --out "$out" > "$work/7.txt" 2>&1 || { cat "$work/7.txt"; fail "sweep after the pause"; }
+grep -q 'resume still sph dx0.02: killed or paused, inputs unchanged: goes on from its restart at t = 0.2 s' "$work/7.txt" \
+  || { cat "$work/7.txt"; fail "the paused run must be resumed"; }
+grep -q '"restarts": 1' "$out/runs/still/sph/dx0.02/manifest.json" || fail "the resumed run must count its restart"
+grep -q '"status": "completed"' "$out/runs/still/sph/dx0.02/manifest.json" || fail "the resumed run did not complete"
+[ -f "$out/runs/still/sph/dx0.02/restart.h5" ] && fail "a finished run keeps no restart file"
 echo "sweep resume: ok"
