@@ -81,8 +81,9 @@ void add_sweep_command(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd = add_command(
       app, "sweep",
-      "Run every (scene, solver, dx) of a benchmark folder as `twinflume run` child processes, resuming "
-      "finished runs whose inputs are unchanged, and write metrics.csv and metrics.json",
+      "Run every (scene, solver, dx) of a benchmark folder as `twinflume run` child processes, keeping "
+      "finished runs whose inputs are unchanged and resuming killed or paused ones from their restart "
+      "file, and write metrics.csv and metrics.json",
       [args] { return sweep(*args); });
   cmd->add_option("benchmark", args->benchmark, "benchmark folder with a sweep.toml (e.g. benchmarks/regular)")
       ->required()
