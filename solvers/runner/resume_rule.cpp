@@ -18,9 +18,9 @@ std::string text_of(const nlohmann::json& m, const char* key) {
 // The scene clock of the run folder's restart file, or nothing when there is none or it is
 // unreadable (the run is then made again).
 std::optional<double> restart_time_of(const std::filesystem::path& run_dir) {
-  if (!std::filesystem::exists(run_dir / "restart.h5")) return std::nullopt;
+  if (!std::filesystem::exists(restart_file_of(run_dir))) return std::nullopt;
   try {
-    const RestartReader restart(run_dir / "restart.h5");
+    const RestartReader restart(restart_file_of(run_dir));
     return restart.meta().at("time_s").get<double>();
   } catch (const std::exception&) {
     return std::nullopt;

@@ -124,8 +124,8 @@ std::size_t RestartReader::size_of(const std::string& name, RestartElement type)
   return static_cast<std::size_t>(n);
 }
 
-void RestartReader::read_raw(const std::string& name, RestartElement type, void* data) const {
-  if (size_of(name, type) == 0) return;
+void RestartReader::read_raw(const std::string& name, RestartElement type, void* data, std::size_t n) const {
+  if (n == 0) return;
   H5Handle set(H5Dopen2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT), H5Dclose,
                "open restart array " + name);
   check(H5Dread(set.get(), memory_type(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
@@ -134,9 +134,8 @@ void RestartReader::read_raw(const std::string& name, RestartElement type, void*
 
 void check_restart_matches(const std::filesystem::path& file, const nlohmann::json& meta,
                            const nlohmann::json& expected) {
-  for (const char* key : {"solver", "scene_sha256", "dx", "commit", "numerics"}) {
+  for (const auto& [key, wanted] : expected.items()) {
     const nlohmann::json stored = meta.value(key, nlohmann::json());
-    const nlohmann::json wanted = expected.value(key, nlohmann::json());
     if (stored != wanted)
       throw std::runtime_error(file.string() + " belongs to another run: its " + key + " is " +
                                stored.dump() + ", this run's is " + wanted.dump() +

@@ -101,16 +101,17 @@ public:
         throw std::runtime_error(path_.string() + ": restart array '" + name + "' holds " +
                                  std::to_string(n) + " values, not records of " + std::to_string(R::size));
       out.resize(n / R::size);
-      read_raw(name, e, out.data());
+      read_raw(name, e, out.data(), n);
     } else {
       out.resize(size_of(name, restart_element_of<T>()));
-      read_raw(name, restart_element_of<T>(), out.data());
+      read_raw(name, restart_element_of<T>(), out.data(), out.size());
     }
   }
   // The number of elements of an array, std::runtime_error naming the file and the array when it
   // is missing or of another element type.
   std::size_t size_of(const std::string& name, RestartElement type) const;
-  void read_raw(const std::string& name, RestartElement type, void* data) const;
+  // Reads the n elements size_of() gave into data.
+  void read_raw(const std::string& name, RestartElement type, void* data, std::size_t n) const;
   const std::filesystem::path& path() const { return path_; }
 
 private:
@@ -118,6 +119,9 @@ private:
   long long file_ = -1;
   nlohmann::json meta_;
 };
+
+// The restart file of a run folder.
+inline std::filesystem::path restart_file_of(const std::filesystem::path& run_dir) { return run_dir / "restart.h5"; }
 
 // A solver's state is one list of named fields, visited by these two for saving and loading
 // (so the list is written once). Scalars are arrays of one.
@@ -144,8 +148,8 @@ struct RestartLoad {
   }
 };
 
-// The keys of `meta` naming the run (solver, scene_sha256, dx, commit, numerics) equal those of
-// `expected`; else std::runtime_error naming the restart file, the key and both values.
+// Every key of `expected` (a run's identity: run_folder.hpp's run_identity) has the same value
+// in `meta`; else std::runtime_error naming the restart file, the key and both values.
 void check_restart_matches(const std::filesystem::path& file, const nlohmann::json& meta,
                            const nlohmann::json& expected);
 

@@ -61,7 +61,8 @@ RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string 
       wall_start_(std::chrono::steady_clock::now()),
       cpu_start_s_(process_cpu_seconds()),
       time_start_s_(scene.time.start) {
-  base_ = run_identity(scene, solver, numerics);
+  identity_ = run_identity(scene, solver, numerics);
+  base_ = identity_;
   base_.update({
       {"scene", scene.file.string()},
       {"scene_name", scene.name},
@@ -158,12 +159,6 @@ nlohmann::json run_identity(const Scene& scene, const std::string& solver, const
           {"dx", scene.dx},
           {"commit", build_commit()},
           {"numerics", numerics}};
-}
-
-nlohmann::json RunFolder::identity() const {
-  nlohmann::json id;
-  for (const char* key : {"solver", "scene_sha256", "dx", "commit", "numerics"}) id[key] = base_.at(key);
-  return id;
 }
 
 void RunFolder::finish(RunStatus status, const std::string& reason, double failure_time_s,

@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/output/csv_series_writer.hpp"
+#include "core/output/restart_file.hpp"
 #include "core/output/snapshot_writer.hpp"
 
 namespace tf {
@@ -90,10 +91,10 @@ public:
   // keeps for the constructor that resumes.
   nlohmann::json restart_state();
   // The keys that name this run for a restart (solver, scene_sha256, dx, commit, numerics).
-  nlohmann::json identity() const;
+  const nlohmann::json& identity() const { return identity_; }
 
   const std::filesystem::path& dir() const { return dir_; }
-  std::filesystem::path restart_path() const { return dir_ / "restart.h5"; }
+  std::filesystem::path restart_path() const { return restart_file_of(dir_); }
 
 private:
   nlohmann::json manifest(RunStatus status, const std::string& reason, double failure_time_s,
@@ -106,7 +107,8 @@ private:
   void abandon_outputs() noexcept;  // closes every output, leaving the CSVs as .part
 
   std::filesystem::path dir_;
-  nlohmann::json base_;  // fixed part of the manifest
+  nlohmann::json identity_;  // run_identity() of this run
+  nlohmann::json base_;      // fixed part of the manifest (identity_ and the rest)
   std::chrono::steady_clock::time_point wall_start_;
   double cpu_start_s_ = 0;
   double wall_before_s_ = 0, cpu_before_s_ = 0;  // of the parts before a resume

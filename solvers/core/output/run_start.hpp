@@ -25,7 +25,7 @@ inline std::unique_ptr<RunFolder> open_run_folder(const std::filesystem::path& d
                                                   int threads, const std::function<void(const RestartReader&)>& restore,
                                                   RestartPlan& plan) {
   if (!plan.resumed) return std::make_unique<RunFolder>(dir, scene, solver, numerics, threads);
-  const RestartReader restart(dir / "restart.h5");
+  const RestartReader restart(restart_file_of(dir));
   const nlohmann::json& meta = restart.meta();
   check_restart_matches(restart.path(), meta, run_identity(scene, solver, numerics));
   restore(restart);
