@@ -72,10 +72,11 @@ void PfemSimulation::place_walls(double t, NodeSet& nodes) const {
   }
 }
 
-bool PfemSimulation::outside_water_domain(const Vec2& x) const {
+double PfemSimulation::paddle_x() const { return paddle_ ? paddle_->displacement(t_) : 0.0; }
+
+bool PfemSimulation::outside_water_domain(const Vec2& x, double paddle_at) const {
   const Flume& f = scene_.flume;
-  const double paddle_x = paddle_ ? paddle_->displacement(t_) : 0.0;
-  if (x.x() < paddle_x || x.x() < f.x_begin() || x.x() > f.x_end()) return true;
+  if (x.x() < paddle_at || x.x() < f.x_begin() || x.x() > f.x_end()) return true;
   if (x.y() < f.bed_y(x.x())) return true;
   return std::any_of(scene_.obstacles.begin(), scene_.obstacles.end(),
                      [&](const Obstacle& o) { return inside_polygon(o.vertices, x); });
@@ -90,8 +91,9 @@ void PfemSimulation::remesh() {
   bool renumbered = false;
   if (!first) {
     if (scene_.pfem.contact_gap > 0) previous_domain.emplace(mesh_.triangles, nodes_.x, h_, scene_.pfem.contact_gap * h_);
+    const double X = paddle_x();  // once: a focused or solitary paddle law is costly to evaluate
     const RegularisationCount count =
-        regularise_nodes(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); });
+        regularise_nodes(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x, X); });
     previous_edges = sorted_edges(mesh_.triangles, count.new_index);
     renumbered = count.removed > 0 || count.inserted > 0;
   }
@@ -130,7 +132,9 @@ bool PfemSimulation::mesh_needs_rebuild() const {
   const NodeFlags flags{wall_, nodes_.surface, nodes_.wet};
   if (!mesh_still_fit(mesh_.triangles, nodes_.x, x_remeshed_, flags, h_, alpha_, scene_.pfem.remesh_displacement))
     return true;
-  const auto remove = plan_removal(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x); }).remove;
+  const double X = paddle_x();
+  const auto remove =
+      plan_removal(nodes_, mesh_, h_, regularisation_, [&](const Vec2& x) { return outside_water_domain(x, X); }).remove;
   return std::find(remove.begin(), remove.end(), 1) != remove.end();
 }
 

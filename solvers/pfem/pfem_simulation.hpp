@@ -118,7 +118,9 @@ private:
   bool iterate(double dt);  // true when converged
   void place_walls(double t, NodeSet& nodes) const;
   double allowed_dt() const;  // min(dt_max, courant h / |v|max, time left)
-  bool outside_water_domain(const Vec2& x) const;
+  double paddle_x() const;  // the paddle's position now, 0 without one
+  // Behind the paddle (at paddle_at) or the flume's ends, under the bed or inside an obstacle.
+  bool outside_water_domain(const Vec2& x, double paddle_at) const;
   std::optional<std::string> check_guards() const;
 
   Scene scene_;
