@@ -46,7 +46,7 @@ PfemSimulation::PfemSimulation(const Scene& scene, std::unique_ptr<PaddleLaw> pa
   alpha_.alpha = scene.pfem.alpha_shape;
   Eigen::setNbThreads(threads_);  // Eigen's sparse products follow the element loops
   pressure_solver_ = make_spd_solver(scene.pfem.linear_solver);
-  nodes_ = generate_nodes(scene, paddle_ ? paddle_->displacement(t_) : 0.0);
+  nodes_ = generate_nodes(scene, paddle_x());
   place_walls(t_, nodes_);
   remesh();
   area0_ = mesh_area(mesh_.triangles, nodes_.x);
