@@ -37,11 +37,12 @@ double polygon_distance(const std::vector<Vec2>& v, const Vec2& p) {
   return d;
 }
 
-void add_wall(WallParticles& w, const Vec2& p, double mass, WallMotion motion) {
+void add_wall(WallParticles& w, const Vec2& p, double mass, WallMotion motion, bool holds = false) {
   w.x.push_back(p.x());
   w.y.push_back(p.y());
   w.m.push_back(mass);
   w.motion.push_back(motion);
+  w.holds.push_back(holds ? 1 : 0);
 }
 
 }  // namespace
@@ -128,6 +129,8 @@ InitialParticles generate_particles(const Scene& scene, const SphNumerics& n, bo
       add_wall(w, Vec2(lattice_x(i), lattice_y(j)), wall_mass, paddle_motion);
   // Obstacles: lattice points inside each polygon, within the layer depth of its faces.
   for (const auto& o : scene.obstacles) {
+    const auto& suction = scene.sph.wall_suction;
+    const bool holds = std::find(suction.begin(), suction.end(), o.name) != suction.end();
     double x0 = o.vertices[0].x(), x1 = x0, y0 = o.vertices[0].y(), y1 = y0;
     for (const auto& v : o.vertices) {
       x0 = std::min(x0, v.x()); x1 = std::max(x1, v.x());
@@ -137,7 +140,7 @@ InitialParticles generate_particles(const Scene& scene, const SphNumerics& n, bo
       for (long j = row_index(y0); lattice_y(j) <= y1; ++j) {
         const Vec2 p(lattice_x(i), lattice_y(j));
         if (inside_polygon(o.vertices, p) && polygon_distance(o.vertices, p) <= layers + tol)
-          add_wall(w, p, wall_mass, WallMotion::fixed);
+          add_wall(w, p, wall_mass, WallMotion::fixed, holds);
       }
   }
   const std::size_t nw = w.x.size();

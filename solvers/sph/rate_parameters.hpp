@@ -11,6 +11,8 @@ struct RateParameters {
   double two_delta_h_c0 = 0;  // 2 delta h c0 of the density diffusion
   double two_mu = 0;          // 2 mu of the laminar viscosity (fluid and no-slip walls)
   double wall_laminar = 0;    // 1 when the laminar term acts on walls (no slip), else 0
+  double holding_sq = 0;      // (1.25 dx)^2 when a wall holds ([sph] wall_suction), else 0: a
+                              // fluid particle this close to a holding wall particle touches it
 };
 
 // Largest fluid speed and acceleration of the last evaluation, for the time step.

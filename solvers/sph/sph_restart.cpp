@@ -24,7 +24,7 @@ void SphSimulation::visit_state(Self& self, Visit&& visit) {
   auto& w = self.walls_;
   visit("wall_x", w.x), visit("wall_y", w.y), visit("wall_m", w.m), visit("wall_p", w.p);
   visit("wall_rho", w.rho), visit("wall_V", w.V), visit("wall_ux", w.ux), visit("wall_uy", w.uy);
-  visit("wall_vx", w.vx), visit("wall_vy", w.vy), visit("wall_motion", w.motion);
+  visit("wall_vx", w.vx), visit("wall_vy", w.vy), visit("wall_motion", w.motion), visit("wall_holds", w.holds);
   auto& s = self.shifts_;
   visit("shift_gx", s.gx), visit("shift_gy", s.gy), visit("shift_nx", s.nx), visit("shift_ny", s.ny);
   visit("shift_region", s.region), visit("shift_surface_before", s.surface_before);
@@ -53,7 +53,7 @@ void SphSimulation::restore(const RestartReader& in) {
                        f.drho.size()}, "fluid");
   const auto& w = walls_;
   same_size(w.size(), {w.y.size(), w.m.size(), w.p.size(), w.rho.size(), w.V.size(), w.ux.size(),
-                       w.uy.size(), w.vx.size(), w.vy.size(), w.motion.size()}, "wall");
+                       w.uy.size(), w.vx.size(), w.vy.size(), w.motion.size(), w.holds.size()}, "wall");
   // The saved particles are in the cell order of their last sort and have not moved since, so
   // sorting again rebuilds the grids without reordering them (the counting sort is stable).
   for (auto [grid, x, y] : {std::tuple{&fluid_grid_, &fluid_.x, &fluid_.y},

@@ -46,6 +46,7 @@ SphSimulation::SphSimulation(const Scene& scene, std::unique_ptr<PaddleLaw> padd
   rp_.two_delta_h_c0 = o.diffusion == SphDiffusion::none ? 0.0 : 2.0 * o.delta * numerics_.h * numerics_.c0;
   rp_.two_mu = o.laminar_viscosity ? 2.0 * scene_.fluid.mu : 0.0;
   rp_.wall_laminar = o.wall == WallCondition::no_slip ? 1.0 : 0.0;
+  rp_.holding_sq = o.wall_suction.empty() ? 0.0 : std::pow(1.25 * numerics_.dx, 2);
   shift_params_.coefficient = o.shifting_coefficient;
   shift_params_.h = numerics_.h;
   shift_params_.support = numerics_.support;

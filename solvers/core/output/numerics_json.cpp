@@ -16,6 +16,7 @@ nlohmann::json to_json(const SphOptions& o) {
       {"wall", to_string(o.wall)},
       {"shifting", to_string(o.shifting)},
       {"shifting_coefficient", o.shifting_coefficient},
+      {"wall_suction", o.wall_suction},
       {"kernel_correction", o.kernel_correction},
       {"max_density_deviation", o.max_density_deviation},
       {"dt_floor", o.dt_floor},

@@ -64,6 +64,13 @@ void check_probes(const Scene& s, TomlTable& root) {
   }
 }
 
+void check_wall_suction(const Scene& s, TomlTable& root) {
+  if (s.sph.wall_suction.empty()) return;
+  TomlTable t = root.table("sph");
+  for (const auto& name : s.sph.wall_suction)
+    if (!s.find_obstacle(name)) t.fail("wall_suction", "expected names of obstacles of this scene, got '" + name + "'");
+}
+
 void check_initial_surface(const Scene& s, TomlTable& root) {
   if (s.initial_surface.amplitude == 0) return;
   TomlTable t = root.table("initial_surface");
@@ -109,6 +116,7 @@ void check_scene_geometry(const Scene& s, const toml::value& doc) {
   check_gauges(s, root);
   check_obstacles(s, root);
   check_probes(s, root);
+  check_wall_suction(s, root);
   check_initial_surface(s, root);
   TomlTable res = root.table("resolution");
   try {

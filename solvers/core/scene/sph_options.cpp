@@ -31,6 +31,7 @@ SphOptions parse_sph_options(TomlTable& t) {
   o.force_cfl = t.positive_or("force_cfl", o.force_cfl);
   if (o.force_cfl > 1.0) t.fail("force_cfl", "expected a number in (0, 1]");
   o.wall = read_choice(t, "wall", kWalls, o.wall);
+  if (t.has("wall_suction")) o.wall_suction = t.texts("wall_suction");
   o.kernel_correction = t.flag_or("kernel_correction", o.kernel_correction);
   o.shifting = read_choice(t, "shifting", kShiftings, o.shifting);
   o.shifting_coefficient = t.positive_or("shifting_coefficient", o.shifting_coefficient);

@@ -3,6 +3,7 @@
 // default (benchmarks/README.md lists them); parse_sph_options validates each value.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tf {
 
@@ -33,6 +34,10 @@ struct SphOptions {
                                         // 2012), delta r = -D grad C with D = A h |v| dt (Skillen
                                         // et al. 2013), tangential only near the free surface,
                                         // at most 0.1 dx per step (solvers/sph/particle_shifting.hpp)
+  std::vector<std::string> wall_suction;  // obstacles whose walls hold the water touching them:
+                                        // their pair pressure with a fluid particle within
+                                        // 1.25 dx of them is not floored at zero, so suction
+                                        // under a structure is kept (solvers/sph/sph_terms.hpp)
   bool kernel_correction = false;       // pressure term with the corrected kernel gradient
                                         // 1/2 (L_a + L_b) grad W (Bonet & Lok 1999),
                                         // solvers/sph/kernel_correction.hpp

@@ -59,12 +59,13 @@ TEST(NumericsJson, SphRoundTripsThroughTheSceneParser) {
   o.wall = WallCondition::no_slip;
   o.shifting = SphShifting::lind;
   o.shifting_coefficient = 1.5;
+  o.wall_suction = {"box", "pier"};
   o.kernel_correction = true;
   o.max_density_deviation = 0.05;
   o.dt_floor = 1e-8;
   o.max_mass_drift = 1e-4;
   const json j = to_json(o);
-  EXPECT_EQ(j.size(), 16u);
+  EXPECT_EQ(j.size(), 17u);
   EXPECT_EQ(j["kernel"], "cubic_spline");
   EXPECT_EQ(j["c0"], 35.0);
 
@@ -81,6 +82,7 @@ TEST(NumericsJson, SphRoundTripsThroughTheSceneParser) {
   EXPECT_EQ(r.wall, o.wall);
   EXPECT_EQ(r.shifting, o.shifting);
   EXPECT_EQ(r.shifting_coefficient, o.shifting_coefficient);
+  EXPECT_EQ(r.wall_suction, o.wall_suction);
   EXPECT_EQ(r.kernel_correction, o.kernel_correction);
   EXPECT_EQ(r.max_density_deviation, o.max_density_deviation);
   EXPECT_EQ(r.dt_floor, o.dt_floor);

@@ -72,9 +72,20 @@ RateParameters parameters() {
 TEST(WallPressureTerm, AWallPushesAndNeverPulls) {
   const WendlandC2 K(1.5 * dx);
   const double F = K.F(dx), ry = -dx, inv_rho = 1.0 / rho0, V = dx * dx;
-  EXPECT_LT(terms::wall_pressure_force(300.0, 200.0, inv_rho, V, F) * ry, 0.0);
-  EXPECT_EQ(terms::wall_pressure_force(-300.0, -200.0, inv_rho, V, F), 0.0);
-  EXPECT_EQ(terms::wall_pressure_force(300.0, -400.0, inv_rho, V, F), 0.0);  // the pair sum is floored
+  EXPECT_LT(terms::wall_pressure_force(300.0, 200.0, inv_rho, V, F, false) * ry, 0.0);
+  EXPECT_EQ(terms::wall_pressure_force(-300.0, -200.0, inv_rho, V, F, false), 0.0);
+  EXPECT_EQ(terms::wall_pressure_force(300.0, -400.0, inv_rho, V, F, false), 0.0);  // the pair sum is floored
+}
+
+// A holding wall ([sph] wall_suction) pulls the particle touching it up under a negative pair
+// pressure, by the fluid's own pressure term, and still pushes it under a positive one.
+TEST(WallPressureTerm, AHoldingWallPullsUnderSuction) {
+  const WendlandC2 K(1.5 * dx);
+  const double F = K.F(dx), ry = -dx, inv_rho = 1.0 / rho0, V = dx * dx;
+  EXPECT_GT(terms::wall_pressure_force(-300.0, -200.0, inv_rho, V, F, true) * ry, 0.0);
+  EXPECT_DOUBLE_EQ(terms::wall_pressure_force(-300.0, -200.0, inv_rho, V, F, true),
+                   terms::pressure_force(-300.0, -200.0, inv_rho, V, F));
+  EXPECT_LT(terms::wall_pressure_force(300.0, 200.0, inv_rho, V, F, true) * ry, 0.0);
 }
 
 TEST(AdamiWallPressure, HydrostaticColumn) {
