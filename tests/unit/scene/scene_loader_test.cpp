@@ -113,5 +113,17 @@ TEST(SceneLoader, SolverSectionsOverrideDefaults) {
   EXPECT_EQ(s.pfem.linear_solver, PfemLinearSolver::eigen_cg);
 }
 
+TEST(SceneLoader, WallSuctionNamesObstaclesOfTheScene) {
+  EXPECT_EQ(load_scene(write_variant("suction", "[assumed]", "[sph]\nwall_suction = [\"box\"]\n\n[assumed]")).sph.wall_suction,
+            std::vector<std::string>{"box"});
+  try {
+    load_scene(write_variant("suction_typo", "[assumed]", "[sph]\nwall_suction = [\"bx\"]\n\n[assumed]"));
+    FAIL() << "wall_suction naming no obstacle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "sph.wall_suction");
+    EXPECT_NE(std::string(e.what()).find("'bx'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace tf
