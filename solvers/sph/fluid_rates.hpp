@@ -80,9 +80,21 @@ RateExtremes compute_fluid_rates(FluidParticles& f, const CellGrid& fluid_grid,
       }
 
       const std::size_t n_wall = nb.gather(xa, ya, cx, cy, wall_grid, wx, wy, s2);
-      bool touches = false;  // a holding wall within reach: its walls pull a as well as push
-      if (rp.holding_sq > 0)
-        for (std::size_t k = 0; k < n_wall; ++k) touches |= w.holds[nb.index[k]] && nb.r2[k] < rp.holding_sq;
+      // A holding wall within reach pulls a as well as pushes it, unless a closes on it: the sum of
+      // (v_a - u_b) . r_ab over the holding wall particles it touches is negative. So the wall
+      // resists the water leaving it and never draws water into itself.
+      bool holds = false;
+      if (rp.holding_sq > 0) {
+        bool touches = false;
+        double leaving = 0;
+        for (std::size_t k = 0; k < n_wall; ++k) {
+          const std::uint32_t b = nb.index[k];
+          if (!w.holds[b] || nb.r2[k] >= rp.holding_sq) continue;
+          touches = true;
+          leaving += (vxa - w.ux[b]) * nb.rx[k] + (vya - w.uy[b]) * nb.ry[k];
+        }
+        holds = touches && leaving >= 0;
+      }
       for (std::size_t k = 0; k < n_wall; ++k) {
         const std::uint32_t b = nb.index[k];
         const double rx = nb.rx[k], ry = nb.ry[k], r2 = nb.r2[k], r = std::sqrt(r2);
@@ -92,7 +104,7 @@ RateExtremes compute_fluid_rates(FluidParticles& f, const CellGrid& fluid_grid,
         const double ur = (vxa - w.ux[b]) * rx + (vya - w.uy[b]) * ry;
         drho += terms::continuity(rhoa, Vb, ur, F);
         const double vx = vxa - w.vx[b], vy = vya - w.vy[b], vr = vx * rx + vy * ry;
-        const double fr = terms::wall_pressure_force(pa, w.p[b], inv_rhoa, Vb, F, touches && w.holds[b]) +
+        const double fr = terms::wall_pressure_force(pa, w.p[b], inv_rhoa, Vb, F, holds && w.holds[b]) +
                           terms::artificial_viscosity(rp.alpha_c0_h, vr, r2, rp.eta2,
                                                       0.5 * (rhoa + rhob), w.m[b], F);
         dax += fr * rx;  // L_a = I next to a wall (kernel_correction.hpp)

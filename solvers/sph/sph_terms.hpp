@@ -31,8 +31,8 @@ inline double pressure_force(double p_a, double p_b, double inv_rho_a, double V_
 // The same term against a dummy wall particle, with the pair pressure floored at zero: a wall
 // pushes fluid but never pulls it (WCSPH suction at a wall makes separating water cling to it,
 // e.g. the film a collapsing column leaves on the end wall, until it is crushed into the wall).
-// A holding wall ([sph] wall_suction) pulls a particle that touches it (holds = true): the
-// suction under a structure the water is drawn away from.
+// A holding wall ([sph] wall_suction) pulls a particle that touches it and does not close on it
+// (holds = true, fluid_rates.hpp): the suction under a structure the water is drawn away from.
 inline double wall_pressure_force(double p_a, double p_w, double inv_rho_a, double V_w, double F, bool holds) {
   const double sum = p_a + p_w;
   return -(sum > 0.0 || holds ? sum : 0.0) * inv_rho_a * V_w * F;

@@ -36,8 +36,9 @@ struct SphOptions {
                                         // at most 0.1 dx per step (solvers/sph/particle_shifting.hpp)
   std::vector<std::string> wall_suction;  // obstacles whose walls hold the water touching them:
                                         // their pair pressure with a fluid particle within
-                                        // 1.25 dx of them is not floored at zero, so suction
-                                        // under a structure is kept (solvers/sph/sph_terms.hpp)
+                                        // 1.25 dx of them is not floored at zero unless the
+                                        // particle closes on them, so suction under a structure
+                                        // is kept (solvers/sph/fluid_rates.hpp, sph_terms.hpp)
   bool kernel_correction = false;       // pressure term with the corrected kernel gradient
                                         // 1/2 (L_a + L_b) grad W (Bonet & Lok 1999),
                                         // solvers/sph/kernel_correction.hpp

@@ -4,6 +4,8 @@
 // ceiling's dummy pressures are Adami's extrapolation of that field; with the ceiling holding,
 // the water touching it is in balance (a = 0), as in the continuum; with the default wall, which
 // never pulls, the same water is pulled down by the water below it, faster than it would fall.
+// The hold acts while the water leaves the ceiling or rests on it; water closing on the ceiling
+// is only pushed, as by the default wall, so that no particle is drawn into the wall.
 #include <cmath>
 #include <vector>
 
@@ -31,7 +33,7 @@ struct HangingWater {
 
 // Fluid on ((i + 1/2) dx, -(j + 1/2) dx) over 0 < x < 0.6, -H < y < 0 at the hanging pressure;
 // three layers of dummy particles above y = 0, holding or not.
-HangingWater hanging_water(bool holds) {
+HangingWater hanging_water(bool holds, double vy) {
   HangingWater w;
   for (int i = 0; i < kColumns; ++i)
     for (int j = 0; j < kRows; ++j) {
@@ -42,9 +44,10 @@ HangingWater hanging_water(bool holds) {
       w.fluid.rho.push_back(rho0 + p / (c0 * c0));
     }
   const std::size_t n = w.fluid.x.size();
-  for (auto* f : {&w.fluid.vx, &w.fluid.vy, &w.fluid.vhx, &w.fluid.vhy, &w.fluid.rhoh, &w.fluid.ax, &w.fluid.ay,
-                  &w.fluid.drho})
+  for (auto* f : {&w.fluid.vx, &w.fluid.vhx, &w.fluid.rhoh, &w.fluid.ax, &w.fluid.ay, &w.fluid.drho})
     f->assign(n, 0.0);
+  w.fluid.vy.assign(n, vy);
+  w.fluid.vhy.assign(n, vy);
   w.fluid.m.assign(n, rho0 * dx * dx);
   for (int i = -3; i < kColumns + 3; ++i)
     for (int k = 0; k < 3; ++k) {
@@ -72,9 +75,10 @@ HangingWater hanging_water(bool holds) {
 }
 
 // The mean vertical acceleration of the fluid particles in the top row (touching the ceiling),
-// away from the water's free sides, after the ceiling's pressures are extrapolated.
-double top_row_acceleration(bool holds) {
-  HangingWater w = hanging_water(holds);
+// away from the water's free sides, after the ceiling's pressures are extrapolated; the water
+// moves up at vy (vy > 0 closes on the ceiling).
+double top_row_acceleration(bool holds, double vy = 0.0) {
+  HangingWater w = hanging_water(holds, vy);
   const WendlandC2 K(h);
   RateParameters rp;
   rp.rho0 = rho0;
@@ -102,6 +106,15 @@ TEST(HoldingWall, HangingWaterTouchingItIsInBalance) {
 
 TEST(HoldingWall, AWallThatNeverPullsLetsTheSameWaterFall) {
   EXPECT_LT(top_row_acceleration(false), -g);
+}
+
+TEST(HoldingWall, WaterLeavingTheWallIsHeld) {
+  EXPECT_NEAR(top_row_acceleration(true, -0.01), 0.0, 0.05 * g);
+}
+
+// Water closing on a holding wall is not drawn into it: the wall pushes as the default one does.
+TEST(HoldingWall, WaterClosingOnTheWallIsNotPulledIntoIt) {
+  EXPECT_DOUBLE_EQ(top_row_acceleration(true, 0.01), top_row_acceleration(false, 0.01));
 }
 
 }  // namespace
