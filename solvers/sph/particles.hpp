@@ -38,7 +38,7 @@ struct WallParticles {
   std::vector<double> vx, vy;     // velocity the fluid sees in the viscous terms: the wall's own
                                   // (free slip) or the no-slip extrapolation 2 u_w - v~ (Adami)
   std::vector<WallMotion> motion;
-  std::vector<std::uint8_t> holds;  // 1: a wall of [sph] wall_suction (sph_terms.hpp)
+  std::vector<std::uint8_t> holds;  // 1: a wall of [sph] wall_suction (fluid_rates.hpp)
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
