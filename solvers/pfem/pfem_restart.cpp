@@ -1,8 +1,11 @@
 // PfemSimulation's restart state (pfem_simulation.hpp): the nodes and the mesh whole, the
-// clock, the step cap of a retry, the stall window and the counters the manifest reports, named
-// once for both saving and loading. Not kept, since the next step makes them again: the node
-// patches, the pressure pattern and its analysis, the triangles around each node (rebuilt by
-// restore()), the pressure factorisation (see restartable()).
+// clock, the step cap of a retry, the stall window, the counters the manifest reports and the
+// pressure factorisation still in reuse (its age, fixed pressures and dt, and the matrix it
+// factorised, in compressed columns), named once for both saving and loading. Not kept, since
+// the next step makes them again: the node patches, the pressure pattern and its analysis, the
+// triangles around each node (rebuilt by restore()). restore() factorises the kept matrix again:
+// the same matrix on the same analysis gives the same factor, so the resumed run reuses what
+// the run in one go would have reused.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,12 +42,49 @@ void PfemSimulation::visit_state(Self& self, Visit&& visit) {
   visit("steps", self.steps_), visit("total_iterations", self.total_iterations_);
   visit("retries", self.retries_), visit("remeshes", self.remeshes_);
   visit("factorisations", self.factorisations_), visit("last_iterations", self.last_iterations_);
+  visit("factor_age", self.factor_age_), visit("factor_fixed_p", self.factor_fixed_p_);
+  visit("factor_dt", self.factor_dt_);
   visit("cost_remesh", self.cost_.remesh), visit("cost_assembly", self.cost_.assembly);
   visit("cost_solve", self.cost_.solve);
   StallWatch::visit_state(self.stall_, visit);
 }
 
-void PfemSimulation::save(RestartWriter& out) const { visit_state(*this, RestartSave{out}); }
+void PfemSimulation::save(RestartWriter& out) const {
+  visit_state(*this, RestartSave{out});
+  const bool live = factor_age_ >= 0;
+  const auto nnz = live ? static_cast<std::size_t>(factor_matrix_.nonZeros()) : 0;
+  const int* outer = factor_matrix_.outerIndexPtr();
+  const int cols = live ? static_cast<int>(factor_matrix_.cols()) + 1 : 0;
+  out.put("factor_matrix_outer", std::vector<std::int32_t>(outer, outer + cols));
+  out.put("factor_matrix_inner", std::vector<std::int32_t>(factor_matrix_.innerIndexPtr(),
+                                                           factor_matrix_.innerIndexPtr() + nnz));
+  out.put("factor_matrix_values", std::vector<double>(factor_matrix_.valuePtr(), factor_matrix_.valuePtr() + nnz));
+}
+
+void PfemSimulation::restore_factorisation(const RestartReader& in) {
+  std::vector<std::int32_t> outer, inner;
+  std::vector<double> values;
+  in.get("factor_matrix_outer", outer), in.get("factor_matrix_inner", inner), in.get("factor_matrix_values", values);
+  factor_matrix_ = SparseMatrix();
+  if (factor_age_ < 0) return;
+  const std::size_t n = nodes_.size();
+  const auto bad = [&](const std::string& what) {
+    return std::runtime_error(in.path().string() + ": its pressure factorisation " + what);
+  };
+  if (outer.size() != n + 1 || factor_fixed_p_.size() != n)
+    throw bad("is not of its " + std::to_string(n) + " nodes");
+  if (outer.front() != 0 || static_cast<std::size_t>(outer.back()) != inner.size() || inner.size() != values.size())
+    throw bad("has column starts that do not match its entries");
+  for (std::size_t j = 0; j < n; ++j)
+    if (outer[j] > outer[j + 1]) throw bad("has column starts out of order");
+  for (const std::int32_t i : inner)
+    if (i < 0 || static_cast<std::size_t>(i) >= n) throw bad("names row " + std::to_string(i));
+  const auto size = static_cast<Eigen::Index>(n);
+  factor_matrix_ = Eigen::Map<const SparseMatrix>(size, size, static_cast<Eigen::Index>(values.size()), outer.data(),
+                                                  inner.data(), values.data());
+  pressure_solver_->analyze(factor_matrix_);
+  pressure_solver_->factorize(factor_matrix_);
+}
 
 void PfemSimulation::restore(const RestartReader& in) {
   visit_state(*this, RestartLoad{in});
@@ -61,12 +101,8 @@ void PfemSimulation::restore(const RestartReader& in) {
         throw std::runtime_error(in.path().string() + ": a triangle names node " + std::to_string(i) +
                                  " of " + std::to_string(n));
   around_ = node_triangles(mesh_.triangles, n);
-  pressure_pattern_current_ = false;
-  factor_age_ = -1;
-}
-
-bool PfemSimulation::restartable() const {
-  return factor_age_ < 0 || factor_age_ > scene_.pfem.factorisation_reuse;
+  pressure_pattern_current_ = false;  // the next factorisation analyses the mesh's pattern again
+  restore_factorisation(in);
 }
 
 }  // namespace tf::pfem

@@ -112,7 +112,6 @@ int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threa
     sim.save(out);
     RestartSave{out}("remesh_csv_bytes", std::uint64_t{remesh.bytes_written()});
   };
-  loop.restartable = [&] { return sim.restartable(); };
   loop.restart = plan;
   const LoopEnd end = run_step_loop(loop);
   if (end.status == RunStatus::running) return 0;  // paused, resumable

@@ -10,8 +10,7 @@
 // remesh_area_change_fraction (the remeshes' share of the area drift, over the initial area).
 // Returns the exit code: 0 completed, 1 unstable or failed (the reason, step and time in the
 // manifest; 0 also for a run paused at plan.stop_at). threads <= 0: OpenMP default. A restart
-// file every plan.every_wall_s, taken at the first step after which it gives the same run
-// (PfemSimulation::restartable); plan.resumed: goes on from it (core/output/run_start.hpp).
+// file every plan.every_wall_s; plan.resumed: goes on from it (core/output/run_start.hpp).
 #include <filesystem>
 
 #include "core/output/step_loop.hpp"

@@ -281,6 +281,7 @@ bool PfemSimulation::iterate(double dt) {
         Stopwatch watch(cost_.solve);
         ++factorisations_;
         pressure_solver_->factorize(J);  // a throw fails the step, and step() drops the factorisation
+        factor_matrix_ = std::move(J);
         factor_age_ = 0;
         factor_fixed_p_ = fixed_p;
         factor_dt_ = dt;

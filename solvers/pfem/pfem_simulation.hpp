@@ -102,16 +102,16 @@ public:
   Diagnostics diagnostics() const;
 
   // The state a restart file keeps (core/output/restart_file.hpp): nodes, mesh, clock, step
-  // cap, stall window and counters; restore() reads it back into a simulation made from the same
-  // scene (pfem_restart.cpp). The pressure factorisation is not kept: restartable() says when the
-  // next step makes a new one anyway, so a restart taken then gives the same run.
+  // cap, stall window, counters and the matrix of the pressure factorisation still in reuse;
+  // restore() reads it back into a simulation made from the same scene and factorises that
+  // matrix again (pfem_restart.cpp), so a restart taken at any step gives the same run.
   void save(RestartWriter& out) const;
   void restore(const RestartReader& in);
-  bool restartable() const;
 
 private:
   template <class Self, class Visit>
   static void visit_state(Self& self, Visit&& visit);
+  void restore_factorisation(const RestartReader& in);  // after the nodes
   void remesh();
   bool mesh_needs_rebuild() const;
   void prepare_pressure_system();  // patches_, pressure_pattern_ and its analysis, once per mesh
@@ -136,6 +136,7 @@ private:
   Cliques around_, patches_;                       // triangles of each node; free velocity nodes' patches
   bool pressure_pattern_current_ = false;          // patches_ and pressure_pattern_ are of mesh_
   int factor_age_ = -1;                            // steps since the pressure factorisation; -1: none
+  SparseMatrix factor_matrix_;                     // the matrix it factorised (for restarts)
   std::vector<std::uint8_t> factor_fixed_p_;       // the fixed pressures it was built with
   double factor_dt_ = 0;                           // and its dt
   static constexpr int kStaleIterations = 6;       // iterations on an earlier step's factorisation

@@ -5,8 +5,8 @@
 // ends:
 // - a stability guard fires: status unstable with the reason and the step, exit code 1;
 // - an exception: status failed with its message, exit code 1 (series stay .part files);
-// - the scene clock reaches RestartPlan::stop_at (or passes it, up to the first restartable
-//   step): a restart file, status running ("paused"), the series left as .part files for
+// - the scene clock reaches RestartPlan::stop_at (at the first step that reaches or passes it):
+//   a restart file, status running ("paused"), the series left as .part files for
 //   `twinflume run --resume`;
 // - the scene's end: status completed.
 // Simulation needs time(), steps() and dt(); step() returns the reason when a guard fired.
@@ -45,10 +45,6 @@ struct StepLoop {
   std::function<void()> flush = [] {};                 // the solver's own files, at each checkpoint
   std::function<void(bool whole)> close = [](bool) {};  // before the manifest's end: whole unless failed
   std::function<void(RestartWriter&)> save_state = nullptr;  // null: the solver has no restarts
-  // Whether the state now can be saved so that the resumed run is the same run (PFEM: not while
-  // the next step would reuse a factorisation the restart file does not hold); a restart or a
-  // pause that falls due waits for the first step after which it is.
-  std::function<bool()> restartable = [] { return true; };
   RestartPlan restart{};
 };
 
@@ -85,7 +81,6 @@ LoopEnd run_step_loop(const StepLoop<Simulation>& l) {
     out.commit(restart_meta(l.folder, l.sim.time(), l.sim.steps(), wall()));
     last_restart = std::chrono::steady_clock::now();
   };
-  bool restart_due = false;
   try {
     if (!l.restart.resumed) l.write_outputs();
     while (!l.sim.finished()) {
@@ -101,7 +96,7 @@ LoopEnd run_step_loop(const StepLoop<Simulation>& l) {
         l.folder.finish(RunStatus::unstable, reason, l.sim.time(), c);
         return {RunStatus::unstable, c};
       }
-      if (l.save_state && l.sim.time() >= l.restart.stop_at && !l.sim.finished() && l.restartable()) {
+      if (l.save_state && l.sim.time() >= l.restart.stop_at && !l.sim.finished()) {
         finish_progress();
         write_restart();
         std::ostringstream reason;
@@ -117,12 +112,9 @@ LoopEnd run_step_loop(const StepLoop<Simulation>& l) {
         l.flush();
         l.folder.checkpoint(l.counters(wall()));
         last_checkpoint = now;
-        restart_due = restart_due || (l.save_state && l.restart.every_wall_s > 0 &&
-                                      std::chrono::duration<double>(now - last_restart).count() >= l.restart.every_wall_s);
-      }
-      if (restart_due && l.restartable()) {
-        write_restart();
-        restart_due = false;
+        if (l.save_state && l.restart.every_wall_s > 0 &&
+            std::chrono::duration<double>(now - last_restart).count() >= l.restart.every_wall_s)
+          write_restart();
       }
     }
   } catch (const std::exception& e) {

@@ -1,12 +1,15 @@
 // A paused PFEM run resumed from its restart file gives the outputs of the run in one go, to the
-// byte (remesh.csv too); a run killed after its restart goes on from it, its later rows and
-// snapshots cut away. A pause waits for a step after which no factorisation is carried over.
+// byte (remesh.csv too), also when it paused with a pressure factorisation in reuse; a run
+// killed after its restart goes on from it, its later rows and snapshots cut away. A pause takes
+// the first step that reaches its time.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "../output/run_outputs.hpp"
+#include "core/output/restart_file.hpp"
 #include "core/scene/scene_loader.hpp"
 #include "pfem/pfem_run.hpp"
 
@@ -48,8 +51,6 @@ const std::filesystem::path& whole() {
 }
 
 TEST(PfemRestart, APausedRunResumedGivesTheRunInOneGo) {
-  EXPECT_LT(manifest_of(whole())["factorisations"].get<long>(), manifest_of(whole())["steps"].get<long>())
-      << "the scene reuses factorisations across steps, which a restart must respect";
   const auto dir = scratch("paused");
   testing::run_paused_and_resumed(dir, run, 0.61);
   const auto m = manifest_of(dir);
@@ -57,15 +58,36 @@ TEST(PfemRestart, APausedRunResumedGivesTheRunInOneGo) {
   EXPECT_EQ(m["restarts"], 1);
   EXPECT_EQ(m["retries"], manifest_of(whole())["retries"]);
   EXPECT_EQ(m["remeshes"], manifest_of(whole())["remeshes"]);
+  EXPECT_EQ(m["factorisations"], manifest_of(whole())["factorisations"]);
   expect_same_outputs(whole(), dir);
 }
 
-TEST(PfemRestart, APauseWaitsForAStepThatCarriesNoFactorisationOver) {
-  const auto dir = scratch("pause");
-  ASSERT_EQ(run(dir, pause_at(0.61)), 0);
-  const double paused_at = testing::manifest_of(dir)["sim_time_s"].get<double>();
-  EXPECT_GE(paused_at, 0.61 - 1e-9);
-  EXPECT_LE(paused_at, 0.61 + 6 * 0.005);  // factorisation_reuse + 1 steps of 5 ms at most
+// The pause falls where the next step may reuse the factorisation (made 1 to
+// factorisation_reuse steps before): the resumed run must factorise the kept matrix again, or it
+// would factorise afresh where the run in one go did not, and its pressures differ.
+TEST(PfemRestart, APauseWithAFactorisationInReuseResumesTheSameRun) {
+  ASSERT_LT(manifest_of(whole())["factorisations"].get<long>(), manifest_of(whole())["steps"].get<long>())
+      << "the scene must reuse factorisations across steps";
+  const auto dir = scratch("reuse");
+  ASSERT_EQ(run(dir, pause_at(0.83)), 0);
+  const double paused_at = manifest_of(dir)["sim_time_s"].get<double>();
+  EXPECT_GE(paused_at, 0.83 - 1e-9);
+  EXPECT_LE(paused_at, 0.83 + 0.005 + 1e-9) << "a pause takes the first step that reaches its time (dt_max 5 ms)";
+  {
+    const RestartReader restart(dir / "restart.h5");
+    std::vector<std::int32_t> age;
+    restart.get("factor_age", age);
+    ASSERT_EQ(age.size(), 1u);
+    ASSERT_GE(age[0], 1) << "pick another pause time: no factorisation in reuse there";
+    ASSERT_LE(age[0], paddle_scene().pfem.factorisation_reuse) << "pick another pause time";
+    std::vector<double> values;
+    restart.get("factor_matrix_values", values);
+    EXPECT_FALSE(values.empty());
+  }
+  ASSERT_EQ(run(dir, testing::resume_plan()), 0);
+  EXPECT_EQ(manifest_of(dir)["status"], "completed");
+  EXPECT_EQ(manifest_of(dir)["factorisations"], manifest_of(whole())["factorisations"]);
+  expect_same_outputs(whole(), dir);
 }
 
 TEST(PfemRestart, AKilledRunGoesOnFromItsLastRestart) {
