@@ -92,7 +92,7 @@ bool keep_triangle(const Triangle& t, std::span<const Vec2> x, std::span<const V
   if (walls == 2 && surface == 1 && dry_steep_wall(t, x, flags)) return false;
   if (walls == 1 && dry == 1 && surface == 2 && bridges_to_wall(t, x, flags)) return false;
   if (!within_alpha(t, x, flags, h, rules)) return false;
-  if (walls + surface > 0 && flags.previous_domain &&
+  if ((flags.gap_at_walls ? walls + surface > 0 : walls == 0 && surface > 0) && flags.previous_domain &&
       !flags.previous_domain->covers((x[t[0]] + x[t[1]] + x[t[2]]) / 3.0))
     return false;
   if (surface == 3) {

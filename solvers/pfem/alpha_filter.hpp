@@ -29,6 +29,12 @@
 //   running up a wall; water closes a gap once it has come within about three times the gap
 //   (the benchmark dam break at dx 0.04 m gained 5 % of its area by t = 1.0 s and stopped on
 //   the guard; with the rule it stays within 0.2 % up to the wall impact and runs its 2 s);
+//   with contact_gap_walls = false only a triangle of fluid nodes is checked: the water meets
+//   a wall freely but closes on itself only across the gap (the broken bore of the composite
+//   beach's case C at dx 0.025 m trapped air that the remesh filled, and gained 5 % of its area
+//   by t = 280.5 s; with the check on fluid triangles only it runs its 285 s at -0.6 % and
+//   runs up the wall 0.220 m, checked at the walls too 0.143 m: the swash climbs the dry bed
+//   only once within the gap of it);
 // - a triangle of free-surface nodes only (previous mesh) whose nodal speeds differ by more than
 //   speed_ratio and whose area is shrinking is rejected: it would bridge two approaching free
 //   surfaces (a jet reaching a pool) before they touch.
@@ -68,6 +74,7 @@ struct NodeFlags {
   std::span<const std::uint8_t> wet;      // 1 for a wall node of the previous mesh
   std::span<const std::uint64_t> previous_edges = {};  // sorted edge_key()s of the previous mesh
   const PreviousDomain* previous_domain = nullptr;     // the previous mesh's water (none: no check)
+  bool gap_at_walls = true;  // the check also for a triangle with a wall node ([pfem] contact_gap_walls)
 };
 
 // Wet wall nodes: those of the previous mesh (wet) and those sharing a Delaunay triangle with an

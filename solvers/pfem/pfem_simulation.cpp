@@ -103,7 +103,7 @@ void PfemSimulation::remesh() {
   const std::vector<Triangle> delaunay = delaunay_triangles(nodes_.x);
   nodes_.wet = wet_walls(delaunay, wall_, nodes_.surface, nodes_.wet);
   const NodeFlags flags{wall_, nodes_.surface, nodes_.wet, previous_edges,
-                        previous_domain ? &*previous_domain : nullptr};
+                        previous_domain ? &*previous_domain : nullptr, scene_.pfem.contact_gap_walls};
   mesh_ = build_fluid_mesh(alpha_filter(delaunay, nodes_.x, nodes_.v, flags, h_, alpha_), wall_);
   for (std::size_t i = 0; i < n; ++i) {
     nodes_.surface[i] = !wall_[i] && (mesh_.free_surface[i] || !mesh_.in_mesh[i]);

@@ -42,6 +42,7 @@ nlohmann::json to_json(const PfemOptions& o) {
       {"max_area_drift", o.max_area_drift},
       {"factorisation_reuse", o.factorisation_reuse},
       {"contact_gap", o.contact_gap},
+      {"contact_gap_walls", o.contact_gap_walls},
   };
 }
 

@@ -36,6 +36,9 @@ PfemOptions parse_pfem_options(TomlTable& t) {
   o.factorisation_reuse = static_cast<int>(t.integer_or("factorisation_reuse", o.factorisation_reuse, 0, 100));
   o.contact_gap = t.non_negative_or("contact_gap", o.contact_gap);
   if (o.contact_gap > 1.0) t.fail("contact_gap", "expected a fraction of the node spacing from 0 (off) to 1");
+  o.contact_gap_walls = t.flag_or("contact_gap_walls", o.contact_gap_walls);
+  if (!o.contact_gap_walls && o.contact_gap == 0)
+    t.fail("contact_gap_walls", "expected contact_gap > 0 beside it: without a gap it changes nothing");
   t.finish();
   return o;
 }

@@ -32,6 +32,8 @@ struct PfemOptions {
                                       // later steps while the nodes are unchanged; 0: every step
   double contact_gap = 0;             // > 0: new triangles reach at most this many spacings
                                       // outside the previous mesh (alpha_filter.hpp); 0: off
+  bool contact_gap_walls = true;      // the gap also where the water meets a wall (bed, end
+                                      // walls, paddle, obstacles); false: where it meets itself
 };
 
 PfemOptions parse_pfem_options(TomlTable& table);

@@ -118,8 +118,9 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   o.max_area_drift = 0.02;
   o.factorisation_reuse = 4;
   o.contact_gap = 0.1;
+  o.contact_gap_walls = false;
   const json j = to_json(o);
-  EXPECT_EQ(j.size(), 16u);
+  EXPECT_EQ(j.size(), 17u);
   EXPECT_EQ(j["remesh"], "on_quality");
   EXPECT_EQ(j["linear_solver"], "eigen_cg");
   EXPECT_TRUE(j["max_iterations"].is_number_integer());
@@ -136,6 +137,7 @@ TEST(NumericsJson, PfemRoundTripsThroughTheSceneParser) {
   EXPECT_EQ(r.stall_steps, o.stall_steps);
   EXPECT_EQ(r.factorisation_reuse, o.factorisation_reuse);
   EXPECT_EQ(r.contact_gap, o.contact_gap);
+  EXPECT_EQ(r.contact_gap_walls, o.contact_gap_walls);
   EXPECT_EQ(r.theta, o.theta);
   EXPECT_EQ(r.remesh, o.remesh);
   EXPECT_EQ(r.remesh_displacement, o.remesh_displacement);

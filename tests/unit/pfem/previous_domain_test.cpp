@@ -40,5 +40,21 @@ TEST(PreviousDomain, ANewTriangleOutsideThePreviousWaterIsRejected) {
   EXPECT_TRUE(keep_triangle(halves[0], x, v, NodeFlags{wall, surface, wet, {}, &d}, 1.0, AlphaRules{}));
 }
 
+// With gap_at_walls off the check is for triangles of fluid nodes only: the same triangle below
+// the water is kept when its new node is a wall node (the water meets the bed freely), and
+// rejected when it is a fluid node (the water closes on itself only across the gap).
+TEST(PreviousDomain, OffAtWallsOnlyTheWaterClosingOnItselfIsChecked) {
+  std::vector<Vec2> x = square;
+  x.push_back({0.5, -0.6});
+  const std::vector<Vec2> v(x.size(), Vec2::Zero());
+  std::vector<std::uint8_t> wall(x.size(), 0), surface(x.size(), 1), wet(x.size(), 1);
+  const Triangle below{0, 4, 1};
+  const PreviousDomain d(halves, x, 1.0, 0.1);
+  EXPECT_FALSE(keep_triangle(below, x, v, NodeFlags{wall, surface, wet, {}, &d, false}, 1.0, AlphaRules{}));
+  wall[4] = 1;  // a wet bed node: the triangle passes the wall rules
+  EXPECT_FALSE(keep_triangle(below, x, v, NodeFlags{wall, surface, wet, {}, &d, true}, 1.0, AlphaRules{}));
+  EXPECT_TRUE(keep_triangle(below, x, v, NodeFlags{wall, surface, wet, {}, &d, false}, 1.0, AlphaRules{}));
+}
+
 }  // namespace
 }  // namespace tf::pfem
