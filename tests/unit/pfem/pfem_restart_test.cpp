@@ -1,8 +1,9 @@
 // A paused PFEM run resumed from its restart file gives the outputs of the run in one go, to the
 // byte (remesh.csv too), also when it paused with a pressure factorisation in reuse; a run
 // killed after its restart goes on from it, its later rows and snapshots cut away. A pause takes
-// the first step that reaches its time.
+// the first step that reaches its time. A damaged factorisation in the file is refused.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <filesystem>
 #include <string>
@@ -88,6 +89,39 @@ TEST(PfemRestart, APauseWithAFactorisationInReuseResumesTheSameRun) {
   EXPECT_EQ(manifest_of(dir)["status"], "completed");
   EXPECT_EQ(manifest_of(dir)["factorisations"], manifest_of(whole())["factorisations"]);
   expect_same_outputs(whole(), dir);
+}
+
+// A restart file whose kept factorisation names a row beyond the nodes (a damaged file) is
+// refused, naming the file, before anything in the folder changes.
+TEST(PfemRestart, ADamagedFactorisationIsRefused) {
+  const auto dir = scratch("damaged");
+  ASSERT_EQ(run(dir, pause_at(0.83)), 0);
+  const std::string gauges = testing::bytes_of(dir / "gauges.csv.part");
+  {
+    const hid_t f = H5Fopen((dir / "restart.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t d = H5Dopen2(f, "factor_matrix_inner", H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    const hid_t space = H5Dget_space(d);
+    std::vector<std::int32_t> inner(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Sclose(space);
+    ASSERT_FALSE(inner.empty());
+    H5Dread(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, inner.data());
+    inner[inner.size() / 2] = 1 << 30;
+    H5Dwrite(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, inner.data());
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  try {
+    run(dir, testing::resume_plan());
+    FAIL() << "resumed from a damaged factorisation";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("restart.h5"), std::string::npos) << what;
+    EXPECT_NE(what.find("pressure factorisation names row 1073741824"), std::string::npos) << what;
+  }
+  EXPECT_EQ(testing::bytes_of(dir / "gauges.csv.part"), gauges);
+  EXPECT_EQ(manifest_of(dir)["status"], "running");
 }
 
 TEST(PfemRestart, AKilledRunGoesOnFromItsLastRestart) {
