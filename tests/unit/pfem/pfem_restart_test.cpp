@@ -1,7 +1,8 @@
 // A paused PFEM run resumed from its restart file gives the outputs of the run in one go, to the
 // byte (remesh.csv too), also when it paused with a pressure factorisation in reuse; a run
 // killed after its restart goes on from it, its later rows and snapshots cut away. A pause takes
-// the first step that reaches its time. A damaged factorisation in the file is refused.
+// the first step that reaches its time; with either pressure solver. A damaged factorisation in
+// the file is refused.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -63,32 +64,48 @@ TEST(PfemRestart, APausedRunResumedGivesTheRunInOneGo) {
   expect_same_outputs(whole(), dir);
 }
 
-// The pause falls where the next step may reuse the factorisation (made 1 to
-// factorisation_reuse steps before): the resumed run must factorise the kept matrix again, or it
-// would factorise afresh where the run in one go did not, and its pressures differ.
-TEST(PfemRestart, APauseWithAFactorisationInReuseResumesTheSameRun) {
-  ASSERT_LT(manifest_of(whole())["factorisations"].get<long>(), manifest_of(whole())["steps"].get<long>())
+// Paused at t_pause, where the next step may reuse the factorisation (made 1 to
+// factorisation_reuse steps before), and resumed: the resumed run must factorise the kept matrix
+// again, or it would factorise afresh where the run in one go (in `once`) did not, and its
+// pressures differ.
+void expect_resumed_mid_reuse(const Scene& scene, const std::filesystem::path& once, const std::string& name,
+                              double t_pause) {
+  ASSERT_LT(manifest_of(once)["factorisations"].get<long>(), manifest_of(once)["steps"].get<long>())
       << "the scene must reuse factorisations across steps";
-  const auto dir = scratch("reuse");
-  ASSERT_EQ(run(dir, pause_at(0.83)), 0);
+  const auto dir = scratch(name);
+  ASSERT_EQ(run_pfem(scene, dir, 1, pause_at(t_pause)), 0);
   const double paused_at = manifest_of(dir)["sim_time_s"].get<double>();
-  EXPECT_GE(paused_at, 0.83 - 1e-9);
-  EXPECT_LE(paused_at, 0.83 + 0.005 + 1e-9) << "a pause takes the first step that reaches its time (dt_max 5 ms)";
+  EXPECT_GE(paused_at, t_pause - 1e-9);
+  EXPECT_LE(paused_at, t_pause + 0.005 + 1e-9) << "a pause takes the first step that reaches its time (dt_max 5 ms)";
   {
     const RestartReader restart(dir / "restart.h5");
     std::vector<std::int32_t> age;
     restart.get("factor_age", age);
     ASSERT_EQ(age.size(), 1u);
     ASSERT_GE(age[0], 1) << "pick another pause time: no factorisation in reuse there";
-    ASSERT_LE(age[0], paddle_scene().pfem.factorisation_reuse) << "pick another pause time";
+    ASSERT_LE(age[0], scene.pfem.factorisation_reuse) << "pick another pause time";
     std::vector<double> values;
     restart.get("factor_matrix_values", values);
     EXPECT_FALSE(values.empty());
   }
-  ASSERT_EQ(run(dir, testing::resume_plan()), 0);
+  ASSERT_EQ(run_pfem(scene, dir, 1, testing::resume_plan()), 0);
   EXPECT_EQ(manifest_of(dir)["status"], "completed");
-  EXPECT_EQ(manifest_of(dir)["factorisations"], manifest_of(whole())["factorisations"]);
-  expect_same_outputs(whole(), dir);
+  EXPECT_EQ(manifest_of(dir)["factorisations"], manifest_of(once)["factorisations"]);
+  expect_same_outputs(once, dir);
+}
+
+TEST(PfemRestart, APauseWithAFactorisationInReuseResumesTheSameRun) {
+  expect_resumed_mid_reuse(paddle_scene(), whole(), "reuse", 0.83);
+}
+
+// The conjugate-gradient solver's incomplete-Cholesky preconditioner is what a resumed run makes
+// again from the kept matrix.
+TEST(PfemRestart, WithConjugateGradientsTooAPauseMidReuseResumesTheSameRun) {
+  Scene scene = paddle_scene();
+  scene.pfem.linear_solver = PfemLinearSolver::eigen_cg;
+  const auto once = scratch("cg_whole");
+  ASSERT_EQ(run_pfem(scene, once, 1), 0);
+  expect_resumed_mid_reuse(scene, once, "cg_reuse", 0.83);
 }
 
 // A restart file whose kept factorisation names a row beyond the nodes (a damaged file) is
