@@ -18,4 +18,5 @@ Modules, one purpose each:
   picture_choice    the moments and zoom window of those pictures
   page_transient    the page of the solitary, composite-beach and focused-impact benchmarks
   page_index        index.html
+  mesh_census       a PFEM mesh's area, boundary loops and oversized triangles (scripts/pfem-mesh-census)
 """

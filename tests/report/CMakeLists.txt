@@ -13,3 +13,7 @@ set_tests_properties(report.render_in_chromium PROPERTIES LABELS "unit;quick" SK
 add_test(NAME report.scene_reader
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_reader_test.py ${PROJECT_SOURCE_DIR}/reports)
 set_tests_properties(report.scene_reader PROPERTIES LABELS "unit;quick")
+
+add_test(NAME report.mesh_census
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mesh_census_test.py ${PROJECT_SOURCE_DIR}/reports)
+set_tests_properties(report.mesh_census PROPERTIES LABELS "unit;quick")
