@@ -99,6 +99,22 @@ void run_killed_after_restart(const std::filesystem::path& dir, Run&& run, doubl
   ASSERT_EQ(run(dir, resume_plan()), 0);
 }
 
+// A paused run's folder whose resume (resume()) must be refused: it throws std::runtime_error
+// with every one of `words` in its message, and leaves the folder as it was.
+template <class Resume>
+void expect_resume_refused(const std::filesystem::path& dir, Resume&& resume, std::initializer_list<const char*> words) {
+  const std::string gauges = bytes_of(dir / "gauges.csv.part");
+  try {
+    resume();
+    ADD_FAILURE() << "resumed where it should have been refused";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    for (const char* w : words) EXPECT_NE(what.find(w), std::string::npos) << what;
+  }
+  EXPECT_EQ(bytes_of(dir / "gauges.csv.part"), gauges);
+  EXPECT_EQ(manifest_of(dir)["status"], "running");
+}
+
 // The two folders hold the same run: every series and snapshot to the byte, the same steps.
 inline void expect_same_outputs(const std::filesystem::path& a, const std::filesystem::path& b,
                                 std::initializer_list<const char*> files,

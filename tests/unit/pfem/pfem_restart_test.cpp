@@ -113,7 +113,6 @@ TEST(PfemRestart, WithConjugateGradientsTooAPauseMidReuseResumesTheSameRun) {
 TEST(PfemRestart, ADamagedFactorisationIsRefused) {
   const auto dir = scratch("damaged");
   ASSERT_EQ(run(dir, pause_at(0.83)), 0);
-  const std::string gauges = testing::bytes_of(dir / "gauges.csv.part");
   {
     const hid_t f = H5Fopen((dir / "restart.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
@@ -129,16 +128,8 @@ TEST(PfemRestart, ADamagedFactorisationIsRefused) {
     H5Dclose(d);
     H5Fclose(f);
   }
-  try {
-    run(dir, testing::resume_plan());
-    FAIL() << "resumed from a damaged factorisation";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("restart.h5"), std::string::npos) << what;
-    EXPECT_NE(what.find("pressure factorisation names row 1073741824"), std::string::npos) << what;
-  }
-  EXPECT_EQ(testing::bytes_of(dir / "gauges.csv.part"), gauges);
-  EXPECT_EQ(manifest_of(dir)["status"], "running");
+  testing::expect_resume_refused(dir, [&] { run(dir, testing::resume_plan()); },
+                                 {"restart.h5", "pressure factorisation names row 1073741824"});
 }
 
 TEST(PfemRestart, AKilledRunGoesOnFromItsLastRestart) {

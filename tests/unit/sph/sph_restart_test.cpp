@@ -80,19 +80,9 @@ TEST(SphRestart, AKilledRunGoesOnFromItsLastRestart) {
 TEST(SphRestart, ARestartOfAnotherRunIsRefused) {
   const auto dir = scratch("other");
   ASSERT_EQ(run(dir, pause_at(0.3)), 0);
-  const std::string gauges = testing::bytes_of(dir / "gauges.csv.part");
   Scene other = paddle_scene();
   other.dx = 0.05;
-  try {
-    run_sph(other, dir, 1, resume_plan());
-    FAIL() << "resumed another run";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("restart.h5"), std::string::npos) << what;
-    EXPECT_NE(what.find("dx"), std::string::npos) << what;
-  }
-  EXPECT_EQ(testing::bytes_of(dir / "gauges.csv.part"), gauges);
-  EXPECT_EQ(manifest_of(dir)["status"], "running");
+  testing::expect_resume_refused(dir, [&] { run_sph(other, dir, 1, resume_plan()); }, {"restart.h5", "dx"});
 }
 
 TEST(SphRestartMissing, ResumingWithoutARestartFileSaysSo) {
