@@ -17,6 +17,7 @@ Modules, one purpose each:
   figures_fields    particle / mesh pictures coloured by speed and pressure
   picture_choice    the moments and zoom window of those pictures
   page_transient    the page of the solitary, composite-beach and focused-impact benchmarks
+  stability_map     the index's map of every run's status by scene, solver and dx
   page_index        index.html
   mesh_census       a PFEM mesh's area, boundary loops and oversized triangles (scripts/pfem-mesh-census)
 """

@@ -1,5 +1,6 @@
-"""index.html: one row per benchmark page with its run counts."""
+"""index.html: one row per benchmark page with its run counts, then the stability map of every run."""
 from .htmlpage import esc, page, status_counts
+from .stability_map import stability_section
 
 
 def index_page(entries):
@@ -13,5 +14,5 @@ def index_page(entries):
                     f"<td>{metrics['sweep_wall_s']:.0f}</td><td><code>{esc(metrics['commit'])}</code></td></tr>")
     body = ("<h1>TwinFlume benchmark reports</h1><table><tr><th>benchmark</th><th>scenes</th><th>runs</th>"
             "<th>completed</th><th>unstable</th><th>failed</th><th>set</th><th>sweep wall (s)</th><th>commit</th></tr>"
-            + "".join(rows) + "</table>")
+            + "".join(rows) + "</table>" + stability_section(entries))
     return page("TwinFlume reports", body)

@@ -194,6 +194,8 @@ json run_json(const RunEvaluation& e, const std::filesystem::path& out_dir) {
             {"reason", e.reason},
             {"reused", e.reused},
             {"failure_time_s", m.value("failure_time_s", json(nullptr))},
+            {"time_start_s", m.value("time_start_s", json(nullptr))},
+            {"time_end_s", m.value("time_end_s", json(nullptr))},
             {"n_fluid", m.value("n_fluid", json(nullptr))},
             {"n_wall", m.value("n_wall", json(nullptr))},
             {"steps", m.value("steps", json(nullptr))},

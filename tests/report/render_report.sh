@@ -3,7 +3,8 @@
 # focused_impact (transient_fixture.py), make their report with `twinflume report`, check the
 # focused_impact page states the numbers the fixture built in (the overturning at dx 0.04 m with
 # its air gap and none at 0.1 m, the probe peak, time, suction and impulse of the runs' records,
-# the unstable run not plotted, the variant scene's probes drawn with the scene's), render both
+# the unstable run not plotted, the variant scene's probes drawn with the scene's), check the
+# index's stability map lists every run with how far the unstable ones got, render both
 # pages with headless Chromium and check each screenshot is a real page (a PNG of some size, with
 # many colours, not blank). Exit 77 (skipped) when chromium is not installed.
 # TWINFLUME_SCREENSHOT=PREFIX keeps the screenshots as PREFIX<page>.png.
@@ -93,6 +94,26 @@ check(windows.get("focused_impact_shifting") == windows.get("focused_impact") is
 cost = re.search(r"<h3>Accuracy against cost</h3>(.*?)<h3>", text, re.S)
 check(bool(cost) and "<img" in cost.group(1), "the accuracy-against-cost chart is drawn (the completed runs have NRMSE)")
 sys.exit(1 if failures else 0)
+PY
+
+# The index's stability map: every run of both sweeps, the unstable ones with the scene time a
+# guard stopped them at against the scene's end, and the guard's reason.
+/usr/bin/python3 - "$work/report/index.html" <<'PY'
+import html, re, sys
+text = open(sys.argv[1]).read()
+found = re.search(r"<h2>Stability map</h2>(.*?)<table class='stability'>(.*?)</table>", text, re.S)
+if not found or "<img" not in found.group(1):
+    sys.exit("index.html: no stability map drawn")
+rows = {tuple(html.unescape(re.sub(r"<[^>]+>", "", c)).strip() for c in re.findall(r"<td[^>]*>(.*?)</td>", r, re.S))
+        for r in re.findall(r"<tr>(.*?)</tr>", found.group(2), re.S)[1:]}
+expected = {("focused_impact PFEM", "0.1", "UNSTABLE", "17.2 of 20 s", "6.1", "fluid area drift 6.1 % above 5 %"),
+            ("focused_impact SPH", "0.04", "COMPLETED", "20 s, the end", "0.01", ""),
+            ("regular: U15 PFEM", "0.1", "UNSTABLE", "51 of 51 s", "-0.3", "test status"),
+            ("regular: U24 SPH", "0.025", "COMPLETED", "56 s, the end", "0.001", "")}
+missing = expected - rows
+print(f"stability map: {len(rows)} runs listed")
+if missing or len(rows) != 5 + 12:
+    sys.exit(f"index.html's stability table lacks {sorted(missing)} (or has not the 17 runs): {sorted(rows)}")
 PY
 
 browser=$(command -v chromium || command -v chromium-browser || true)

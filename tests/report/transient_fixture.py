@@ -134,7 +134,8 @@ def write_run(run_dir, scene_file, scene, solver, dx, status, theory):
     manifest = {"status": status, "reason": "" if status == "completed" else "fluid area drift 6.1 % above 5 %",
                 "failure_time_s": None if status == "completed" else t_end, "solver": solver,
                 "scene": scene_file, "dx": dx, "n_fluid": int(13.65 / dx ** 2), "n_wall": int(60 / dx),
-                "steps": int(t_end / 1e-3), "sim_time_s": t_end, "wall_s": 4.0 / dx, "cpu_s": 3.9 / dx, "threads": 1}
+                "steps": int(t_end / 1e-3), "sim_time_s": t_end, "time_start_s": scene["time"]["start"],
+                "time_end_s": scene["time"]["end"], "wall_s": 4.0 / dx, "cpu_s": 3.9 / dx, "threads": 1}
     with open(os.path.join(run_dir, "manifest.json"), "w") as f:
         json.dump(manifest, f, indent=1)
     return manifest
@@ -166,6 +167,7 @@ def run_record(sweep, run_dir, name, scene, scene_file, solver, dx, m):
         "scene": name, "solver": solver, "dx": dx, "run_dir": os.path.relpath(run_dir, sweep),
         "status": m["status"], "reason": m["reason"], "reused": False, "failure_time_s": m["failure_time_s"],
         "n_fluid": m["n_fluid"], "n_wall": m["n_wall"], "steps": m["steps"], "sim_time_s": m["sim_time_s"],
+        "time_start_s": m["time_start_s"], "time_end_s": m["time_end_s"],
         "wall_s": wall, "cpu_s": m["cpu_s"], "threads": 1, "peak_rss_mb": 50.0,
         "throughput": {"points_steps_per_s": (m["n_fluid"] + m["n_wall"]) * m["steps"] / wall,
                        "steps_per_s": m["steps"] / wall, "sim_s_per_wall_s": m["sim_time_s"] / wall},

@@ -70,6 +70,13 @@ TEST_F(MetricsFiles, UnstableRunHasStatusButNoResults) {
   std::getline(in, header);
   std::getline(in, row);
   EXPECT_NE(row.find(",unstable,,"), std::string::npos) << row;  // status, then no height
+  // metrics.json says how far it got against the scene's span (the report's stability map)
+  std::ifstream jin(tmp_.path() / "metrics.json");
+  const auto run = nlohmann::json::parse(jin)["runs"][0];
+  EXPECT_EQ(run["failure_time_s"], scene_.time.end);
+  EXPECT_EQ(run["time_start_s"], scene_.time.start);
+  EXPECT_EQ(run["time_end_s"], scene_.time.end);
+  EXPECT_EQ(run["reason"], "test status");
 }
 
 TEST_F(MetricsFiles, RunWithoutManifestOrStillRunningIsFailed) {
