@@ -53,7 +53,8 @@ constexpr const char* kCsvColumns[] = {
     "crest_stokes2_m", "phase_lag_s", "phase_error_T", "nrmse", "nrmse_stokes2", "peak_error", "window_start_s",
     "window_end_s", "waves", "wall_s", "cpu_s", "n_fluid", "n_wall", "steps", "threads",
     "reference_kind", "row_type", "role", "max_m", "t_max_s", "max_ref_m", "t_max_ref_s", "max_error",
-    "max_ref_clipped", "arrival_s", "arrival_ref_s", "arrival_error_s", "nrmse_third_order",
+    "max_ref_clipped", "arrival_s", "arrival_ref_s", "arrival_error_s", "crest_ref_m", "crest_error",
+    "nrmse_third_order",
     "runup_m", "t_runup_s", "runup_ref_m", "runup_error", "crest_speed_mps", "crest_speed_ref_mps",
     "crest_speed_error", "p_max_pa", "t_p_max_s", "p_min_pa", "t_p_min_s", "impulse_pa_s", "impulse_start_s",
     "impulse_end_s"};
@@ -135,6 +136,8 @@ json event_gauge_json(const EventGaugeMetrics& g) {
           {"arrival_s", finite_or_null(g.arrival_s)},
           {"arrival_ref_s", finite_or_null(g.arrival_ref_s)},
           {"arrival_error_s", finite_or_null(g.arrival_error_s)},
+          {"crest_ref_m", finite_or_null(g.crest_ref_m)},
+          {"crest_error", finite_or_null(g.crest_error)},
           {"height_m", finite_or_null(g.height_m)},
           {"height_ref_m", finite_or_null(g.height_ref_m)},
           {"height_error", finite_or_null(g.height_error)},
@@ -490,6 +493,8 @@ std::string metrics_csv(const SweepResults& results) {
         row.set("arrival_s", cell(g.arrival_s));
         row.set("arrival_ref_s", cell(g.arrival_ref_s));
         row.set("arrival_error_s", cell(g.arrival_error_s));
+        row.set("crest_ref_m", cell(g.crest_ref_m));
+        row.set("crest_error", cell(g.crest_error));
         row.set("nrmse_third_order", cell(g.nrmse_third_order));
       } else if (!e.transient) {
         row.set("waves", "0");  // no measures (unstable, failed, or a scene without a reference)

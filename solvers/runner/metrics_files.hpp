@@ -16,7 +16,8 @@
 //   regular gauges and probes),
 //   max_m, t_max_s, max_ref_m, t_max_ref_s, max_error, max_ref_clipped (1 where the lab record
 //   is clipped at its gauge's range: no max_error), arrival_s, arrival_ref_s,
-//   arrival_error_s, nrmse_third_order                          (transient gauges)
+//   arrival_error_s, crest_ref_m, crest_error (the lab record's first crest and the run's
+//   first crest's error against it), nrmse_third_order          (transient gauges)
 //   runup_m, t_runup_s, runup_ref_m, runup_error,
 //   crest_speed_mps, crest_speed_ref_mps, crest_speed_error     (run-level: every row of the run)
 //   p_max_pa, t_p_max_s, p_min_pa, t_p_min_s, impulse_pa_s, impulse_start_s, impulse_end_s

@@ -38,6 +38,11 @@ struct EventGaugeMetrics {
   // solitary theory gauges); the reference's arrival, and arrival_s - arrival_ref_s.
   double crest_m = nan;
   double arrival_s = nan, arrival_ref_s = nan, arrival_error_s = nan;
+  // Lab gauges: the record's first crest by the same rule, and (crest_m - crest_ref_m) /
+  // crest_ref_m. Near a wall a record's maximum can be the reflected wave's while the run's is
+  // the incident one's; the first crests set incident against incident. No error where that
+  // crest reaches the clipping level (a lower bound).
+  double crest_ref_m = nan, crest_error = nan;
   // Wave height and its signed error: solitary, the crest above still water against the target
   // H; focused, the largest zero-up-crossing height in the window against the linear one's.
   double height_m = nan, height_ref_m = nan, height_error = nan;

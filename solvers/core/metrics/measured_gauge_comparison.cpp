@@ -62,6 +62,11 @@ EventGaugeMetrics compare_measured_gauge(SampledSignal run, SampledSignal lab, c
   if (const auto crest = first_crest_above_half_maximum(lab, m.window)) {
     m.arrival_ref_s = crest->top.t;
     m.arrival_error_s = m.arrival_s - m.arrival_ref_s;
+    m.crest_ref_m = crest->top.value;
+    if (m.max_ref_clipped && m.crest_ref_m >= m.max_ref_m)
+      m.crest_ref_m = m.max_ref_m;  // on the plateau, as the maximum: a lower bound, no error
+    else if (m.crest_ref_m > 0)
+      m.crest_error = (m.crest_m - m.crest_ref_m) / m.crest_ref_m;
   }
   return m;
 }

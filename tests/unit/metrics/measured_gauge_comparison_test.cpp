@@ -38,6 +38,30 @@ TEST(MeasuredGaugeComparison, ScaledAndDelayedRunGivesItsErrors) {
   EXPECT_NEAR(m.arrival_ref_s, tc, 2e-3);
   EXPECT_NEAR(m.arrival_error_s, delay, 3e-3);
   EXPECT_NEAR(m.crest_m, (1 + eps) * A, 1e-4 * A);
+  EXPECT_NEAR(m.crest_ref_m, A, 1e-4 * A);
+  EXPECT_NEAR(m.crest_error, eps, 2e-4);
+}
+
+TEST(MeasuredGaugeComparison, FirstCrestsSetIncidentAgainstIncidentWhereTheRecordsMaximumIsReflected) {
+  // As at composite case C's G8: the lab's reflected crest (8 s on) is 1.1 times its first, the
+  // run's first crest 1.4 times the lab's first and its reflected one 0.75 times. The maximum
+  // error then sets the run's incident crest against the lab's reflected one: 1.4 / 1.1 - 1;
+  // the first crests give the incident wave's +40 %.
+  const double A = 0.08, tc = 272.5, tau = 0.2;
+  const auto two_crests = [&](double first, double reflected) {
+    return [=](double t) {
+      const double s1 = 1.0 / std::cosh((t - tc) / tau), s2 = 1.0 / std::cosh((t - tc - 3.5) / tau);
+      return A * (first * s1 * s1 + reflected * s2 * s2);
+    };
+  };
+  const auto lab = sample(two_crests(1.0, 1.1), 265.05, 295.0, 20.0);
+  const auto run = sample(two_crests(1.4, 0.75), 258.0, 285.0, 20.0);
+  const EventGaugeMetrics m = compare_measured_gauge({run.t, run.v}, {lab.t, lab.v}, "G8", 20.86);
+  EXPECT_NEAR(m.max_error, 1.4 / 1.1 - 1, 2e-3);
+  EXPECT_NEAR(m.t_max_ref_s, tc + 3.5, 2e-3);
+  EXPECT_NEAR(m.crest_ref_m, A, 1e-3 * A);
+  EXPECT_NEAR(m.crest_error, 0.4, 2e-3);
+  EXPECT_NEAR(m.arrival_error_s, 0.0, 1e-9);
 }
 
 TEST(MeasuredGaugeComparison, NrmseOfAScaledRunIsEpsTimesTheRecordsRmsOverItsMaximum) {
@@ -102,6 +126,8 @@ TEST(MeasuredGaugeComparison, AClippedRecordGivesNoMaximumError) {
   EXPECT_TRUE(std::isnan(m.max_error));
   EXPECT_NEAR(m.max_m, A, 1e-3 * A);
   EXPECT_TRUE(std::isfinite(m.nrmse));
+  EXPECT_NEAR(m.crest_ref_m, 0.6 * A, 1e-12);  // the first crest is the clipped one
+  EXPECT_TRUE(std::isnan(m.crest_error));
 }
 
 TEST(MeasuredGaugeComparison, AnUnclippedRecordSaysSo) {

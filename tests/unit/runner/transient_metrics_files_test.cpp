@@ -103,6 +103,7 @@ TEST(TransientMetricsFiles, CompositeBeachRowsAndRunup) {
       EXPECT_EQ(row.at("role"), "measured");
       EXPECT_NEAR(number(row.at("max_error")), 0.05, 1e-3);
       EXPECT_NEAR(number(row.at("arrival_error_s")), 0.0, 1e-6);
+      EXPECT_NEAR(number(row.at("crest_error")), 0.05, 1e-3);  // the same first crest, 1.05 times
       EXPECT_FALSE(row.at("nrmse").empty());
     }
   }
@@ -113,6 +114,7 @@ TEST(TransientMetricsFiles, CompositeBeachRowsAndRunup) {
   EXPECT_NEAR(j["runs"][0]["runup"]["runup_ref_m"].get<double>(), 0.0274, 1e-12);
   EXPECT_EQ(j["runs"][0]["gauges"].size(), scene.gauges.size());
   EXPECT_EQ(j["runs"][0]["gauges"][1]["role"], "measured");
+  EXPECT_NEAR(j["runs"][0]["gauges"][1]["crest_error"].get<double>(), 0.05, 1e-3);
   EXPECT_TRUE(j["runs"][1]["gauges"].empty());
   EXPECT_TRUE(j["runs"][1]["runup"].is_null());
   bool runup_measure = false;
