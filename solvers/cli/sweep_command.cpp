@@ -20,6 +20,7 @@ struct SweepArgs {
   int jobs = 1;
   int threads = 0;  // 0: sweep.toml's
   std::string out;
+  bool measure_only = false;
 };
 
 // Per run, the mean |error| of the height at the gauges that have a reference (regular: the
@@ -69,6 +70,7 @@ int sweep(const SweepArgs& a) {
   o.jobs = a.jobs;
   o.threads = a.threads > 0 ? a.threads : config.threads;
   o.executable = std::filesystem::read_symlink("/proc/self/exe");
+  o.measure_only = a.measure_only;
   const SweepResults r = run_sweep(o, std::cerr);
   print_summary(r);
   const bool all_completed = std::all_of(r.runs.begin(), r.runs.end(),
@@ -102,6 +104,10 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "threads per run (default: sweep.toml's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "output folder (default out/sweeps/<benchmark>)");
+  cmd->add_flag("--measure-only", args->measure_only,
+                "run nothing: measure the finished runs of the output folder whatever commit made them "
+                "(each keeps its own in metrics.json); the scene file, solver and dx must still match, and a "
+                "run that is missing, unfinished or of another scene file is listed as failed, not measured");
 }
 
 }  // namespace tf::cli

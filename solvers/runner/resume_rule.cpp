@@ -42,7 +42,7 @@ bool numerics_match(const nlohmann::json& expected, const nlohmann::json& actual
   return expected == actual;
 }
 
-RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs& expected) {
+RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs& expected, CodeRule code) {
   const auto manifest_file = run_dir / "manifest.json";
   if (!std::filesystem::exists(manifest_file)) return {RunVerdict::run, "not run yet"};
   nlohmann::json m;
@@ -66,15 +66,18 @@ RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs&
   if (!m.contains("dx") || !m["dx"].is_number() ||
       std::abs(m["dx"].get<double>() - expected.dx) > 1e-12 * expected.dx)
     return {RunVerdict::run, "another dx"};
-  if (text_of(m, "commit") != expected.commit)
-    return {RunVerdict::run, "made by commit " + text_of(m, "commit") + ", this is " + expected.commit};
-  if (!numerics_match(expected.numerics, m.value("numerics", nlohmann::json())))
-    return {RunVerdict::run, "the numerics changed"};
+  if (code == CodeRule::same) {
+    if (text_of(m, "commit") != expected.commit)
+      return {RunVerdict::run, "made by commit " + text_of(m, "commit") + ", this is " + expected.commit};
+    if (!numerics_match(expected.numerics, m.value("numerics", nlohmann::json())))
+      return {RunVerdict::run, "the numerics changed"};
+  }
   if (restart_time) {
     std::ostringstream why;
     why << "killed or paused, inputs unchanged: goes on from its restart at t = " << *restart_time << " s";
     return {RunVerdict::resume, why.str()};
   }
+  if (code == CodeRule::any) return {RunVerdict::keep, status + ", made by commit " + text_of(m, "commit")};
   return {RunVerdict::keep, status + ", inputs unchanged"};
 }
 

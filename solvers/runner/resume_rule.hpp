@@ -34,7 +34,14 @@ struct RunInspection {
   std::string why;  // for the log: "completed, inputs unchanged", "status running (killed?)", ...
 };
 
-RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs& expected);
+// Which code may have made a run that is kept: this binary's only (the rule above), or any
+// (`twinflume sweep --measure-only`: the commit and the solver options' defaults are not
+// compared; the scene file, solver and dx still are, and each run's manifest keeps the commit
+// that made it).
+enum class CodeRule { same, any };
+
+RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs& expected,
+                          CodeRule code = CodeRule::same);
 
 // Every key of `expected` is in `actual` with an equal value (objects compared key by key,
 // null in expected matching anything); keys only in `actual` (figures the solver derived) are

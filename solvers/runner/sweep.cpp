@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include "core/metrics/regular_reference.hpp"
 #include "core/metrics/transient_reference.hpp"
@@ -124,14 +125,21 @@ SweepResults run_sweep(const SweepOptions& o, std::ostream& progress) {
   // The resume rule: keep what is finished and unchanged, clear the rest.
   const std::string commit = build_commit();
   std::vector<bool> kept(plan.size(), false);
+  std::vector<std::string> not_measured(plan.size());
   std::vector<std::size_t> to_run;
   std::vector<ChildJob> jobs;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlannedRun& r = plan[i];
-    const RunInspection verdict = inspect_run(r.run_dir, inputs_of(r, results.scenes.at(r.scene).scene, commit));
+    const RunInspection verdict = inspect_run(r.run_dir, inputs_of(r, results.scenes.at(r.scene).scene, commit),
+                                              o.measure_only ? CodeRule::any : CodeRule::same);
     if (verdict.verdict == RunVerdict::keep) {
       kept[i] = true;
       progress << "[" << o.benchmark_dir.filename().string() << "] keep " << label(r) << ": " << verdict.why << "\n";
+      continue;
+    }
+    if (o.measure_only) {
+      not_measured[i] = "not measured (--measure-only): " + verdict.why;
+      progress << "[" << o.benchmark_dir.filename().string() << "] " << label(r) << ": " << not_measured[i] << "\n";
       continue;
     }
     const bool resume = verdict.verdict == RunVerdict::resume;
@@ -186,6 +194,16 @@ SweepResults run_sweep(const SweepOptions& o, std::ostream& progress) {
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlannedRun& r = plan[i];
     const SceneSummary& s = results.scenes.at(r.scene);
+    if (!not_measured[i].empty()) {
+      RunEvaluation e;
+      e.run = r;
+      e.status = "failed";
+      e.reason = not_measured[i];
+      e.manifest = nlohmann::json::object();
+      e.fluid_amount_drift = std::numeric_limits<double>::quiet_NaN();
+      results.runs.push_back(std::move(e));
+      continue;
+    }
     RunEvaluation e = evaluate_run(r, s.scene, s.reference ? &*s.reference : nullptr,
                                    s.transient ? &*s.transient : nullptr, kept[i]);
     if (e.manifest.empty() || !e.manifest.contains("status")) e.reason = "no manifest: " + last_line(log_of(o, r));

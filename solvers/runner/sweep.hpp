@@ -31,6 +31,10 @@ struct SweepOptions {
   int jobs = 1;                // runs at once
   int threads = 1;             // threads per run
   std::filesystem::path executable;  // the twinflume program (/proc/self/exe)
+  // Run nothing: measure the finished runs of the output folder whatever commit made them
+  // (resume_rule.hpp, CodeRule::any); a run that is not there, not finished, or of another
+  // scene file is left as it is and listed as failed, "not measured", with why.
+  bool measure_only = false;
 };
 
 // Throws InputError for a bad benchmark folder, scene or dx; a run that fails is reported in

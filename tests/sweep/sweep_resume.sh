@@ -2,7 +2,8 @@
 # `twinflume sweep` end to end on a small still-water tank with the real SPH solver: a first sweep
 # runs everything; a second keeps every run; a changed scene file reruns them; a sweep killed
 # (SIGKILL, so no run can finish its folder) leaves a run with status running and .part files,
-# and the next sweep reruns that one from scratch and keeps the others.
+# and the next sweep reruns that one from scratch and keeps the others; --measure-only measures a
+# run made by other code and runs nothing.
 #   Usage: sweep_resume.sh TWINFLUME
 set -euo pipefail
 tf=$1
@@ -89,4 +90,20 @@ grep -q 'resume still sph dx0.02: killed or paused, inputs unchanged: goes on fr
 grep -q '"restarts": 1' "$out/runs/still/sph/dx0.02/manifest.json" || fail "the resumed run must count its restart"
 grep -q '"status": "completed"' "$out/runs/still/sph/dx0.02/manifest.json" || fail "the resumed run did not complete"
 [ -f "$out/runs/still/sph/dx0.02/restart.h5" ] && fail "a finished run keeps no restart file"
+# --measure-only: a run made by other code (its manifest names another commit) is measured, not
+# rerun, and keeps its commit in metrics.json; a missing run is listed as not measured; nothing runs.
+sed -i 's/"commit": "[^"]*"/"commit": "0123456789abcdef"/' "$out/runs/still/sph/dx0.04/manifest.json"
+rm -rf "$out/runs/still/sph/dx0.02"
+status=0
+"$tf" sweep "$bench" --set quick --jobs 2 --out "$out" --measure-only > "$work/8.txt" 2>&1 || status=$?
+[ "$status" = 1 ] || { cat "$work/8.txt"; fail "a measure-only sweep with a run not measured must exit 1, not $status"; }
+grep -q ' start ' "$work/8.txt" && { cat "$work/8.txt"; fail "a measure-only sweep ran something"; }
+grep -q 'keep still sph dx0.04: completed, made by commit 0123456789abcdef' "$work/8.txt" \
+  || { cat "$work/8.txt"; fail "the run of another commit must be kept to measure"; }
+grep -q 'still sph dx0.02: not measured (--measure-only): not run yet' "$work/8.txt" \
+  || { cat "$work/8.txt"; fail "the missing run must be listed as not measured"; }
+grep -q '^still,sph,0.04,G,.*,completed,' "$out/metrics.csv" || fail "metrics.csv lacks the measured run's row"
+grep -q '^still,sph,0.02,G,.*,failed,' "$out/metrics.csv" || fail "metrics.csv lacks the missing run as failed"
+grep -q '"commit": *"0123456789abcdef"' "$out/metrics.json" || fail "metrics.json must keep the run's own commit"
+[ -d "$out/runs/still/sph/dx0.02" ] && fail "a measure-only sweep made a run folder"
 echo "sweep resume: ok"

@@ -122,6 +122,25 @@ TEST_F(ResumeRule, ChangedInputsAreRunAgain) {
   EXPECT_EQ(inspect_run(dir, e).verdict, RunVerdict::run);
 }
 
+TEST_F(ResumeRule, ToMeasureAnyCodeMayHaveMadeTheRunButTheSceneSolverAndDxMustMatch) {
+  const auto dir = run("done", RunStatus::completed);
+  RunInputs e = expected_;
+  e.commit = "0123456789abcdef";
+  e.numerics["alpha"] = 0.05;  // a default the other code did not have
+  const RunInspection i = inspect_run(dir, e, CodeRule::any);
+  EXPECT_EQ(i.verdict, RunVerdict::keep);
+  EXPECT_NE(i.why.find("made by commit " + build_commit()), std::string::npos) << i.why;
+  e.scene_sha256 = sha256_hex("another scene");
+  EXPECT_EQ(inspect_run(dir, e, CodeRule::any).verdict, RunVerdict::run);
+  e = expected_;
+  e.solver = "pfem";
+  EXPECT_EQ(inspect_run(dir, e, CodeRule::any).verdict, RunVerdict::run);
+  e = expected_;
+  e.dx = 0.025;
+  EXPECT_EQ(inspect_run(dir, e, CodeRule::any).verdict, RunVerdict::run);
+  EXPECT_EQ(inspect_run(run("failed", RunStatus::failed), expected_, CodeRule::any).verdict, RunVerdict::run);
+}
+
 TEST(NumericsMatch, NullIsDerivedAndExtraKeysAreIgnored) {
   const nlohmann::json expected = {{"alpha", 0.02}, {"c0", nullptr}, {"kernel", "wendland_c2"}};
   EXPECT_TRUE(numerics_match(expected, {{"alpha", 0.02}, {"c0", 31.3}, {"kernel", "wendland_c2"}, {"h", 0.07}}));
