@@ -23,13 +23,17 @@ def finest(runs, scene, solver):
     return min(cands, key=lambda r: r["dx"]) if cands else None
 
 
+def solver_rank(solver):
+    """Order of solvers in every table and legend: those of SOLVER_STYLE first, others after."""
+    return list(SOLVER_STYLE).index(solver) if solver in SOLVER_STYLE else len(SOLVER_STYLE)
+
+
 def results_of(runs, scene, solver=None):
     """Completed runs of a scene (any gauge measures or none), finest dx first: the only runs shown
     as results. Unstable and failed runs are listed in tables, never plotted."""
     out = [r for r in runs if r["scene"] == scene and r["status"] == "completed"
            and (solver is None or r["solver"] == solver)]
-    return sorted(out, key=lambda r: (list(SOLVER_STYLE).index(r["solver"]) if r["solver"] in SOLVER_STYLE else 9,
-                                      r["dx"]))
+    return sorted(out, key=lambda r: (solver_rank(r["solver"]), r["dx"]))
 
 
 def order_text(c):

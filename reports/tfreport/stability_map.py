@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 from matplotlib.patches import Patch
 
 from .htmlpage import esc, fmt, png, status_badge
-from .runs import SOLVER_STYLE
+from .runs import solver_rank
 
 COLOURS = {"completed": "#cfe8cf", "unstable": "#f4b6ae", "failed": "#d5d5d5"}
 
@@ -19,10 +19,6 @@ guard's reason. <b>Failed</b> (grey): the run did not finish (no manifest, kille
 An empty cell was not run.</p>"""
 
 
-def _solver_order(solver):
-    return list(SOLVER_STYLE).index(solver) if solver in SOLVER_STYLE else len(SOLVER_STYLE)
-
-
 def stability_rows(entries):
     """[(row label, {dx: run})] for entries [(page name, metrics)], in page, scene, solver order."""
     several = len(entries) > 1
@@ -30,7 +26,7 @@ def stability_rows(entries):
     for name, metrics in entries:
         for run in metrics["runs"]:
             label = f"{run['scene']} {run['solver'].upper()}"
-            key = (name, run["scene"], _solver_order(run["solver"]), run["solver"])
+            key = (name, run["scene"], solver_rank(run["solver"]), run["solver"])
             rows.setdefault(key, (f"{name}: {label}" if several and name != run["scene"] else label, {}))
             rows[key][1][run["dx"]] = run
     return [rows[k] for k in sorted(rows)]

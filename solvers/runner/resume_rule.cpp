@@ -74,7 +74,11 @@ RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs&
   }
   if (restart_time) {
     std::ostringstream why;
-    why << "killed or paused, inputs unchanged: goes on from its restart at t = " << *restart_time << " s";
+    if (code == CodeRule::any)  // nothing runs, and commit and numerics were not compared
+      why << "killed or paused at its restart's t = " << *restart_time << " s, made by commit "
+          << text_of(m, "commit");
+    else
+      why << "killed or paused, inputs unchanged: goes on from its restart at t = " << *restart_time << " s";
     return {RunVerdict::resume, why.str()};
   }
   if (code == CodeRule::any) return {RunVerdict::keep, status + ", made by commit " + text_of(m, "commit")};

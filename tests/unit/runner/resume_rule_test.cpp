@@ -91,6 +91,16 @@ TEST_F(ResumeRule, KilledRunWithARestartFileIsResumed) {
   EXPECT_EQ(inspect_run(dir, e).verdict, RunVerdict::run);  // another run: made from scratch
 }
 
+TEST_F(ResumeRule, ToMeasureAPausedRunSaysWhoMadeItNotThatItsInputsAreUnchanged) {
+  const auto dir = killed_run(tmp_.path() / "killed", scene_, 1.25);
+  RunInputs e = expected_;
+  e.commit = "0123456789abcdef";
+  const RunInspection i = inspect_run(dir, e, CodeRule::any);
+  EXPECT_EQ(i.verdict, RunVerdict::resume);
+  EXPECT_NE(i.why.find("t = 1.25 s, made by commit " + build_commit()), std::string::npos) << i.why;
+  EXPECT_EQ(i.why.find("inputs unchanged"), std::string::npos) << i.why;
+}
+
 TEST_F(ResumeRule, AnUnreadableRestartFileIsRunAgain) {
   const auto dir = killed_run(tmp_.path() / "killed", scene_, std::nullopt);
   tmp_.write("killed/restart.h5", "not HDF5");
