@@ -86,7 +86,8 @@ int run_sph(const Scene& scene, const std::filesystem::path& out_dir, int thread
     write_gauge_and_probe_rows(scene, sim, t, due.gauges, due.probes, folder);
     if (due.series.due(t)) {
       const sph::Diagnostics d = sim.diagnostics();
-      row = {t, sim.dt(), d.fluid_amount, d.kinetic, d.potential, d.front_x, d.max_speed};
+      // dt_s: the step size the criteria give now, not the last step (shortened to land here)
+      row = {t, sim.next_dt(), d.fluid_amount, d.kinetic, d.potential, d.front_x, d.max_speed};
       folder.series().write_row(row);
     }
     if (due.snapshots.due(t)) write_snapshot(folder.snapshots(), sim);

@@ -52,7 +52,7 @@ public:
 
   double time() const { return t_; }  // scene clock
   double dt() const { return dt_; }   // of the last step
-  double next_dt() const { return next_dt_; }
+  double next_dt() const { return next_dt_; }  // the criteria's step size at time()
   long steps() const { return steps_; }
   bool finished() const { return t_ >= scene_.time.end - 1e-12; }
 
