@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/scene_input.hpp"
+#include "core/scene/run_size.hpp"
 #include "pfem/pfem_run.hpp"
 #include "sph/sph_run.hpp"
 
@@ -35,6 +36,7 @@ std::string default_out(const Scene& s, const std::string& solver) {
 
 int run(const RunArgs& a) {
   const SceneInput input = read_scene(a.scene, a.dx);
+  check_run_fits_memory(input.scene, a.solver, input.scene.dx, a.dx ? "--dx" : "resolution.dx");
   const std::string out = a.out.empty() ? default_out(input.scene, a.solver) : a.out;
   std::cerr << "twinflume: running " << input.scene.name << " with " << a.solver << " into "
             << out << "\n";

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "core/scene/initial_water.hpp"
 #include "core/scene/segment_distance.hpp"
 
 namespace tf::pfem {
@@ -57,13 +57,6 @@ void NodeSet::erase_if(const std::vector<std::uint8_t>& remove) {
   kind.resize(w);
   surface.resize(w);
   wet.resize(w);
-}
-
-double initial_surface_y(const Scene& scene, double x) {
-  const InitialSurface& s = scene.initial_surface;
-  const double length = scene.flume.x_end();
-  return scene.flume.still_water_level +
-         s.amplitude * std::cos(s.mode * std::numbers::pi * x / length);
 }
 
 bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {

@@ -11,6 +11,7 @@
 #include "core/output/numerics_json.hpp"
 #include "core/output/provenance.hpp"
 #include "core/output/run_folder.hpp"
+#include "core/scene/run_size.hpp"
 #include "core/scene/scene_geometry_checks.hpp"
 #include "core/scene/scene_loader.hpp"
 #include "runner/child_jobs.hpp"
@@ -93,6 +94,7 @@ std::map<std::string, SceneSummary> load_scenes(const SweepOptions& o, const std
       scenes.emplace(r.scene, std::move(s));
     }
     check_dx(scenes.at(r.scene).scene, r.dx, "--dx");
+    check_run_fits_memory(scenes.at(r.scene).scene, r.solver, r.dx, "--dx");
   }
   return scenes;
 }

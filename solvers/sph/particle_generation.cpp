@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <vector>
 
+#include "core/scene/initial_water.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/segment_distance.hpp"
 
@@ -46,13 +46,6 @@ void add_wall(WallParticles& w, const Vec2& p, double mass, WallMotion motion, b
 }
 
 }  // namespace
-
-double initial_surface_y(const Scene& scene, double x) {
-  const auto& s = scene.initial_surface;
-  const double length = scene.flume.x_end();
-  return scene.flume.still_water_level +
-         s.amplitude * std::cos(s.mode * std::numbers::pi * x / length);
-}
 
 InitialParticles generate_particles(const Scene& scene, const SphNumerics& n, bool paddle_moves, double paddle_x0) {
   const Flume& f = scene.flume;

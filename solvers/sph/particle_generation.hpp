@@ -27,7 +27,5 @@ struct InitialParticles {
 InitialParticles generate_particles(const Scene& scene, const SphNumerics& numerics,
                                     bool paddle_moves, double paddle_x0 = 0.0);
 
-// Initial free surface y_s(x): still level plus the sloshing mode of Scene::initial_surface.
-double initial_surface_y(const Scene& scene, double x);
 
 }  // namespace tf::sph

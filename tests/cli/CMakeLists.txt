@@ -12,6 +12,11 @@ endforeach()
 cli_test(check_U15_wave_number "k = 0\\.7200 1/m" check ${PROJECT_SOURCE_DIR}/benchmarks/regular/U15.toml)
 cli_test(check_U15_biesel "H/S = 0\\.716" check ${PROJECT_SOURCE_DIR}/benchmarks/regular/U15.toml)
 
+# A dx whose run cannot fit in memory is refused before anything is allocated (exit code 2).
+cli_test(run_dx_beyond_memory "key '--dx': expected a dx whose sph run fits this machine's"
+         run ${PROJECT_SOURCE_DIR}/benchmarks/solitary_A/solitary_A.toml --solver sph --dx 1e-5
+         --out ${CMAKE_CURRENT_BINARY_DIR}/never_run)
+
 add_test(NAME cli.unknown_subcommand COMMAND twinflume fly)
 set_tests_properties(cli.unknown_subcommand PROPERTIES LABELS "unit;quick" WILL_FAIL TRUE)
 

@@ -5,25 +5,13 @@
 #include <filesystem>
 
 #include "core/reference/nthmp_bp05.hpp"
+#include "core/scene/initial_water.hpp"
 #include "core/scene/scene_loader.hpp"
 
 namespace tf {
 namespace {
 
 const std::filesystem::path kBenchmarks = std::filesystem::path(TWINFLUME_SOURCE_DIR) / "benchmarks";
-
-// Water area below still water and above the bed, m2 (trapezoid rule on the polyline, with the
-// dry part clipped).
-double water_area(const Flume& f) {
-  double area = 0;
-  const int n = 200000;
-  const double x0 = 0, x1 = f.water_x_max;
-  for (int i = 0; i < n; ++i) {
-    const double x = x0 + (x1 - x0) * (i + 0.5) / n;
-    area += std::max(0.0, f.depth(x)) * (x1 - x0) / n;
-  }
-  return area;
-}
 
 TEST(BenchmarkScenes, RegularWavesHaveThePapersDepthPeriodAndStroke) {
   const Scene u15 = load_scene(kBenchmarks / "regular/U15.toml");
@@ -48,8 +36,8 @@ TEST(BenchmarkScenes, RegularWavesHaveThePapersDepthPeriodAndStroke) {
 TEST(BenchmarkScenes, SolitaryAMatchesTableOnesWaterArea) {
   const Scene s = load_scene(kBenchmarks / "solitary_A/solitary_A.toml");
   // Table 1: 164480 SPH particles at dx = 0.05 m, about 411 m2; the assumed geometry gives 415.
-  EXPECT_NEAR(water_area(s.flume), 415.0, 1.0);
-  EXPECT_NEAR(water_area(s.flume), 164480 * 0.05 * 0.05, 0.02 * 411.2);
+  EXPECT_NEAR(initial_water_area(s), 415.0, 1.0);
+  EXPECT_NEAR(initial_water_area(s), 164480 * 0.05 * 0.05, 0.02 * 411.2);
   EXPECT_DOUBLE_EQ(std::get<SolitaryPaddle>(s.paddle).height, 1.0);
   EXPECT_DOUBLE_EQ(s.gauges.back().x, 90.0);  // WM, the paper's gauge at the upper beach toe
 }
@@ -57,7 +45,7 @@ TEST(BenchmarkScenes, SolitaryAMatchesTableOnesWaterArea) {
 TEST(BenchmarkScenes, SolitaryBMatchesTableOnesWaterArea) {
   const Scene s = load_scene(kBenchmarks / "solitary_B/solitary_B.toml");
   // Table 1: 75510 SPH particles at dx = 0.1 m, about 755 m2.
-  EXPECT_NEAR(water_area(s.flume), 75510 * 0.1 * 0.1, 0.01 * 755.1);
+  EXPECT_NEAR(initial_water_area(s), 75510 * 0.1 * 0.1, 0.01 * 755.1);
   EXPECT_NEAR(s.flume.depth(250.0), 0.3, 1e-9);
   EXPECT_NEAR((231.4 - 185.0) / (3.5 - 0.3), 14.5, 1e-9);
 }
