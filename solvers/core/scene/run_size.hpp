@@ -1,7 +1,7 @@
 #pragma once
 // Whether a run of a scene at a spacing can fit in this machine's memory, checked before anything
 // is allocated: a dx mistyped by a factor of a thousand would otherwise end in std::bad_alloc
-// (SPH) or in hours of node generation and the kernel's out-of-memory kill (PFEM).
+// (SPH) or in node generation that goes on until the kernel's out-of-memory kill (PFEM).
 #include <string>
 
 #include "core/scene/scene.hpp"
@@ -19,6 +19,7 @@ double estimated_fluid_points(const Scene& scene, double dx);
 
 // Throws InputError naming `where` (the key or option that set dx) when the estimated points
 // times bytes_per_fluid_point exceed the machine's physical memory, with the dx that would fit.
-void check_run_fits_memory(const Scene& scene, const std::string& solver, double dx, const std::string& where);
+void check_run_fits_memory(const Scene& scene, const std::string& solver, double dx,
+                           const std::string& where);
 
 }  // namespace tf

@@ -15,7 +15,8 @@ namespace tf {
 namespace {
 
 TEST(SphSeries, DtIsTheStepSizeNotTheStepThatLandedOnTheRow) {
-  Scene s = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) / "tests/validation/sph/solitary_flat.toml");
+  Scene s = load_scene(std::filesystem::path(TWINFLUME_SOURCE_DIR) /
+                       "tests/validation/sph/solitary_flat.toml");
   s.dx = 0.04;
   s.time.end = 0.5;
   s.output.series_hz = 200;  // a row every 5 ms, the gauges' and probes' rate: steps end there
