@@ -40,7 +40,6 @@ struct NodeSet {
 //   right wall (from one dx above the bed up to wall_top), every obstacle face.
 NodeSet generate_nodes(const Scene& scene, double paddle_x);
 
-
 // Whether p lies inside the counter-clockwise polygon (even-odd rule).
 bool inside_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
 // Distance from p to the polygon's boundary.

@@ -27,5 +27,4 @@ struct InitialParticles {
 InitialParticles generate_particles(const Scene& scene, const SphNumerics& numerics,
                                     bool paddle_moves, double paddle_x0 = 0.0);
 
-
 }  // namespace tf::sph

@@ -30,7 +30,7 @@ void check_run_fits_memory(const Scene& scene, const std::string& solver, double
   e.precision(3);
   e << "expected a dx whose " << solver << " run fits this machine's " << memory / 1e9
     << " GB of memory: dx = " << dx << " m makes about " << points
-    << " fluid points (initial water area " << initial_water_area(scene) << " m2 / dx^2), about "
+    << " fluid points (initial water area " << points * dx * dx << " m2 / dx^2), about "
     << points * per_point / 1e9 << " GB at " << static_cast<long>(per_point)
     << " bytes a point; dx >= " << std::sqrt(points * per_point / memory) * dx << " m fits";
   throw InputError(scene.file, 0, where, e.str());
