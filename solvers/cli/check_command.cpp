@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/scene_input.hpp"
 #include "cli/wave_summary.hpp"
+#include "core/scene/run_size.hpp"
 #include "core/waves/theory_prediction.hpp"
 
 namespace tf::cli {
@@ -29,6 +30,12 @@ int check(const std::string& file) {
   for (const auto& l : wave_summary(s)) std::printf("%s\n", l.c_str());
   std::printf("time: %g to %g s; dx = %g m (%.1f spacings over the paddle depth)\n", s.time.start,
               s.time.end, s.dx, f.paddle_depth() / s.dx);
+  // What a run at this dx will hold, to plan runs before making them (run_size.hpp).
+  const double points = estimated_fluid_points(s, s.dx);
+  std::printf("size at dx = %g m: about %.0f fluid points (initial water area %.4g m2 / dx^2); "
+              "memory at least %.0f MB for sph, %.0f MB for pfem\n",
+              s.dx, points, points * s.dx * s.dx, points * bytes_per_fluid_point("sph") / 1e6,
+              points * bytes_per_fluid_point("pfem") / 1e6);
   for (const auto& g : s.gauges) {
     std::printf("gauge %s: x = %g m%s, still depth %.4g m", g.name.c_str(), g.x,
                 g.on_right_wall ? " (on the right wall: the run-up)" : "", f.depth(g.x));

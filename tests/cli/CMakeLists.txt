@@ -12,6 +12,11 @@ endforeach()
 cli_test(check_U15_wave_number "k = 0\\.7200 1/m" check ${PROJECT_SOURCE_DIR}/benchmarks/regular/U15.toml)
 cli_test(check_U15_biesel "H/S = 0\\.716" check ${PROJECT_SOURCE_DIR}/benchmarks/regular/U15.toml)
 
+# The size of a run at the scene's dx: solitary B's water area (Table 1: 755 m2, 75,510 SPH
+# particles at 0.1 m) over dx^2.
+cli_test(check_solitary_B_size "size at dx = 0\\.1 m: about 75[56][0-9][0-9] fluid points \\(initial water area 75[56]\\.[0-9] m2"
+         check ${PROJECT_SOURCE_DIR}/benchmarks/solitary_B/solitary_B.toml)
+
 # A dx whose run cannot fit in memory is refused before anything is allocated (exit code 2).
 cli_test(run_dx_beyond_memory "key '--dx': expected a dx whose sph run fits this machine's"
          run ${PROJECT_SOURCE_DIR}/benchmarks/solitary_A/solitary_A.toml --solver sph --dx 1e-5
