@@ -2,6 +2,7 @@
 // `twinflume run`, resumable, then metrics.csv and metrics.json (runner/sweep.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -28,8 +29,10 @@ struct SweepArgs {
 // theoretical one) and the mean NRMSE; regular runs add the phase at the farthest gauge.
 void print_summary(const SweepResults& r) {
   std::cout << "\n" << r.benchmark << ": " << r.runs.size() << " runs in " << std::lround(r.wall_s) << " s\n";
-  std::printf("  %-14s %-5s %-7s %-10s %9s %12s %12s %10s\n", "scene", "solver", "dx", "status", "wall_s",
-              "|err| mean", "phase/T far", "nrmse mean");
+  int scene_width = 14;  // the scene column fits the longest name (solitary_B_flat_corrected: 25)
+  for (const auto& e : r.runs) scene_width = std::max(scene_width, static_cast<int>(e.run.scene.size()));
+  std::printf("  %-*s %-6s %-7s %-10s %9s %12s %12s %10s\n", scene_width, "scene", "solver", "dx", "status",
+              "wall_s", "|err| mean", "phase/T far", "nrmse mean");
   for (const auto& e : r.runs) {
     double err = 0, nrmse = 0, far = NAN;
     int n_err = 0, n_nrmse = 0;
@@ -41,9 +44,9 @@ void print_summary(const SweepResults& r) {
     if (!e.gauges.empty()) far = e.gauges.back().phase_error_T;
     if (e.transient)
       for (const auto& g : e.transient->gauges) add(g.role == GaugeRole::theory ? g.height_error : g.max_error, g.nrmse);
-    std::printf("  %-14s %-5s %-7g %-10s %9.0f %12.4f %12.4f %10.4f\n", e.run.scene.c_str(), e.run.solver.c_str(),
-                e.run.dx, e.status.c_str(), e.manifest.value("wall_s", NAN), n_err ? err / n_err : NAN, far,
-                n_nrmse ? nrmse / n_nrmse : NAN);
+    std::printf("  %-*s %-6s %-7g %-10s %9.0f %12.4f %12.4f %10.4f\n", scene_width, e.run.scene.c_str(),
+                e.run.solver.c_str(), e.run.dx, e.status.c_str(), e.manifest.value("wall_s", NAN),
+                n_err ? err / n_err : NAN, far, n_nrmse ? nrmse / n_nrmse : NAN);
     if (e.status != "completed") std::printf("      %s\n", e.reason.c_str());
   }
   std::cout << "metrics: " << (r.out_dir / "metrics.csv").string() << ", " << (r.out_dir / "metrics.json").string()
