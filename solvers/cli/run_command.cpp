@@ -1,7 +1,8 @@
 // `twinflume run SCENE.toml --solver sph|pfem [--dx D] [--threads N] [--out DIR]
-//  [--restart-every MIN] [--stop-at T] [--resume]`: runs a scene and writes its run folder
-// (default runs/<scene name>_<solver>_dx<dx>). A run keeps a restart file there, so one killed
-// or paused goes on with --resume (core/output/step_loop.hpp).
+//  [--restart-every MIN] [--stop-at T] [--resume | --branch-from DIR]`: runs a scene and writes
+// its run folder (default runs/<scene name>_<solver>_dx<dx>). A run keeps a restart file there,
+// so one killed or paused goes on with --resume (core/output/step_loop.hpp); --branch-from goes
+// on from another run's restart file under this scene's options (core/output/run_branch.hpp).
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@ struct RunArgs {
   double restart_every_min = 10;
   std::optional<double> stop_at;
   bool resume = false;
+  std::string branch_from;
 };
 
 std::string default_out(const Scene& s, const std::string& solver) {
@@ -43,7 +45,8 @@ int run(const RunArgs& a) {
   RestartPlan plan;
   plan.every_wall_s = 60.0 * a.restart_every_min;
   if (a.stop_at) plan.stop_at = *a.stop_at;
-  plan.resumed = a.resume;
+  plan.resumed = a.resume || !a.branch_from.empty();
+  plan.branch_from = a.branch_from;
   const int code = a.solver == "pfem" ? run_pfem(input.scene, out, a.threads, plan)
                                       : run_sph(input.scene, out, a.threads, plan);
   return code == 0 ? kExitOk : kExitRunFailed;
@@ -69,9 +72,16 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--stop-at", args->stop_at,
                   "pause once the scene clock reaches T s (a restart file, status running)");
-  cmd->add_flag("--resume", args->resume,
-                "go on from the run folder's restart file (a killed or paused run of the same "
-                "scene file, dx, options and binary)");
+  CLI::Option* resume = cmd->add_flag("--resume", args->resume,
+                                      "go on from the run folder's restart file (a killed or paused run of "
+                                      "the same scene file, dx, options and binary)");
+  cmd->add_option("--branch-from", args->branch_from,
+                  "SPH: start the run folder as a branch of the run in DIR, going on from DIR's restart "
+                  "file under this scene's options (same flume and dx; e.g. another wall treatment "
+                  "for the last seconds); the folder takes DIR's gauge, probe and series rows up to "
+                  "there and records the branch in its manifest (branched_from)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(resume);
 }
 
 }  // namespace tf::cli

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -64,6 +65,8 @@ RunCounters counters_of(const pfem::PfemSimulation& sim, double loop_wall_s) {
 }  // namespace
 
 int run_pfem(const Scene& scene, const std::filesystem::path& out_dir, int threads, RestartPlan plan) {
+  if (!plan.branch_from.empty())  // its mesh, factorisation in reuse and retry state hold its options
+    throw std::runtime_error("a PFEM run cannot branch (--branch-from): only SPH runs do");
   if (threads > 0) omp_set_num_threads(threads);
   pfem::keep_freed_heap_memory();
   const int used_threads = omp_get_max_threads();

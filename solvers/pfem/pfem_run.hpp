@@ -11,6 +11,7 @@
 // Returns the exit code: 0 completed, 1 unstable or failed (the reason, step and time in the
 // manifest; 0 also for a run paused at plan.stop_at). threads <= 0: OpenMP default. A restart
 // file every plan.every_wall_s; plan.resumed: goes on from it (core/output/run_start.hpp).
+// plan.branch_from is refused (std::runtime_error): a PFEM run does not branch.
 #include <filesystem>
 
 #include "core/output/step_loop.hpp"

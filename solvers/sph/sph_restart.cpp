@@ -1,13 +1,19 @@
 // SphSimulation's restart state (sph_simulation.hpp): the particles whole, the shifting sums of
 // the last rate evaluation (used by the next step's shift), clock, steps and paddle, named once
-// for both saving and loading. Not kept, since each step makes them again before use: the
-// shift itself (ParticleShifts::dx, dy), the rates' extremes, the kernel correction and
-// gradient scratch, the neighbour grids (rebuilt by restore()).
+// for both saving and loading; and what a branch takes from its own scene instead. Not kept,
+// since each step makes them again before use: the shift itself (ParticleShifts::dx, dy), the
+// rates' extremes, the kernel correction and gradient scratch, the neighbour grids (rebuilt by
+// restore()).
+#include <cstdint>
+#include <initializer_list>
+#include <map>
 #include <stdexcept>
 #include <string>
-#include <initializer_list>
 #include <tuple>
+#include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/output/restart_file.hpp"
 #include "sph/sph_simulation.hpp"
@@ -63,6 +69,40 @@ void SphSimulation::restore(const RestartReader& in) {
       if (order_[i] != i)
         throw std::runtime_error(in.path().string() + ": its particles are not in cell order");
   }
+}
+
+void SphSimulation::branch_from(const RestartReader& in) {
+  const auto refuse = [&](const std::string& why) {
+    return std::runtime_error(in.path().string() + ": cannot branch into scene " + scene_.name + ": " + why);
+  };
+  const nlohmann::json parent = in.meta().value("numerics", nlohmann::json::object()).value("derived", nlohmann::json());
+  const nlohmann::json own = to_json(numerics_);
+  for (const char* key : {"h_m", "support_m", "c0_mps", "wall_layers"})
+    if (!parent.is_object() || parent.value(key, nlohmann::json()) != own.at(key))
+      throw refuse(std::string("its numerics.derived.") + key + " is " +
+                   (parent.is_object() ? parent.value(key, nlohmann::json()).dump() : "missing") +
+                   ", this scene's is " + own.at(key).dump());
+  const WallParticles scene_walls = walls_;
+  const std::size_t scene_fluid = fluid_.size();
+  restore(in);
+  if (fluid_.size() != scene_fluid || walls_.size() != scene_walls.size())
+    throw refuse("it holds " + std::to_string(fluid_.size()) + " fluid and " + std::to_string(walls_.size()) +
+                 " wall particles, this scene makes " + std::to_string(scene_fluid) + " and " +
+                 std::to_string(scene_walls.size()));
+  // Fixed walls never move: each restored one is at a wall position of this scene, whose hold it takes.
+  std::map<std::pair<double, double>, std::uint8_t> holds;
+  for (std::size_t i = 0; i < scene_walls.size(); ++i)
+    if (scene_walls.motion[i] == WallMotion::fixed) holds[{scene_walls.x[i], scene_walls.y[i]}] = scene_walls.holds[i];
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    if (walls_.motion[i] != WallMotion::fixed) continue;
+    const auto it = holds.find({walls_.x[i], walls_.y[i]});
+    if (it == holds.end())
+      throw refuse("its fixed wall particle at (" + std::to_string(walls_.x[i]) + ", " + std::to_string(walls_.y[i]) +
+                   ") m is not one of this scene's");
+    walls_.holds[i] = it->second;
+  }
+  if (scene_.sph.shifting == SphShifting::lind && shifts_.gx.size() != fluid_.size())
+    throw refuse("it was made without particle shifting, whose sums a branch that shifts ([sph] shifting) needs");
 }
 
 }  // namespace tf::sph

@@ -72,7 +72,9 @@ int run_sph(const Scene& scene, const std::filesystem::path& out_dir, int thread
   nlohmann::json numerics = to_json(scene.sph);
   numerics["derived"] = sph::to_json(sim.numerics());
   const std::unique_ptr<RunFolder> folder_ptr =
-      open_run_folder(out_dir, scene, "sph", numerics, used_threads, [&](const RestartReader& r) { sim.restore(r); }, plan);
+      open_run_folder(out_dir, scene, "sph", numerics, used_threads, [&](const RestartReader& r) {
+        plan.branch_from.empty() ? sim.restore(r) : sim.branch_from(r);
+      }, plan);
   RunFolder& folder = *folder_ptr;
 
   const OutputRates& rates = scene.output;

@@ -78,6 +78,12 @@ public:
   // made from the same scene, which then steps on as the saved one would (sph_restart.cpp).
   void save(RestartWriter& out) const;
   void restore(const RestartReader& in);
+  // restore() for a branch (core/output/run_branch.hpp): the state of a run of the same flume
+  // and dx, which goes on under this scene's options; the walls hold as this scene says ([sph]
+  // wall_suction). Throws std::runtime_error naming the file when the state is not of this
+  // scene's particles (spacing, smoothing length, sound speed, wall layers, particle counts,
+  // fixed wall positions) or lacks what this scene's options need (particle shifting's sums).
+  void branch_from(const RestartReader& in);
 
 private:
   template <class Self, class Visit>

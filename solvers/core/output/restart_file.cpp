@@ -133,14 +133,12 @@ void RestartReader::read_raw(const std::string& name, RestartElement type, void*
 }
 
 void check_restart_matches(const std::filesystem::path& file, const nlohmann::json& meta,
-                           const nlohmann::json& expected) {
+                           const nlohmann::json& expected, const std::string& rule) {
   for (const auto& [key, wanted] : expected.items()) {
     const nlohmann::json stored = meta.value(key, nlohmann::json());
     if (stored != wanted)
       throw std::runtime_error(file.string() + " belongs to another run: its " + key + " is " +
-                               stored.dump() + ", this run's is " + wanted.dump() +
-                               " (a run resumes with the scene file, solver, dx, options and "
-                               "binary it started with)");
+                               stored.dump() + ", this run's is " + wanted.dump() + " (" + rule + ")");
   }
 }
 

@@ -148,9 +148,10 @@ struct RestartLoad {
   }
 };
 
-// Every key of `expected` (a run's identity: run_folder.hpp's run_identity) has the same value
-// in `meta`; else std::runtime_error naming the restart file, the key and both values.
+// Every key of `expected` (a run's identity: run_folder.hpp's run_identity, or the part of it a
+// branch keeps) has the same value in `meta`; else std::runtime_error naming the restart file,
+// the key, both values and the rule that was broken.
 void check_restart_matches(const std::filesystem::path& file, const nlohmann::json& meta,
-                           const nlohmann::json& expected);
+                           const nlohmann::json& expected, const std::string& rule);
 
 }  // namespace tf

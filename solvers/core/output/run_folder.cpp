@@ -99,8 +99,10 @@ RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string 
       gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", gauge_columns, gauges_bytes);
       probes_ = std::make_unique<CsvSeriesWriter>(dir_ / "probes.csv", probe_columns, probes_bytes);
       series_ = std::make_unique<CsvSeriesWriter>(dir_ / "series.csv", series_columns(), series_bytes);
-      snapshots_ = std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf",
-                                                    r.value("snapshots", nlohmann::json()));
+      if (r.contains("branched_from")) base_["branched_from"] = r["branched_from"];
+      snapshots_ = r.contains("snapshots")  // a branch has none of its parent's
+                       ? std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf", r["snapshots"])
+                       : std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf");
     } else {
       std::filesystem::remove(restart_path());  // of an earlier run in this folder
       gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", gauge_columns);
@@ -141,7 +143,7 @@ void RunFolder::suspend(const std::string& reason, const RunCounters& counters) 
 }
 
 nlohmann::json RunFolder::restart_state() {
-  return {{"gauges_bytes", gauges_->bytes_written()},
+  nlohmann::json state = {{"gauges_bytes", gauges_->bytes_written()},
           {"probes_bytes", probes_->bytes_written()},
           {"series_bytes", series_->bytes_written()},
           {"snapshots", snapshots_->state()},
@@ -149,6 +151,8 @@ nlohmann::json RunFolder::restart_state() {
           {"wall_s", wall_so_far_s()},
           {"cpu_s", cpu_so_far_s()},
           {"restarts", restarts_}};
+  if (base_.contains("branched_from")) state["branched_from"] = base_["branched_from"];
+  return state;
 }
 
 double RunFolder::wall_so_far_s() const {

@@ -22,7 +22,8 @@
 //   commit (git HEAD of the source tree, "-dirty" with local changes, "unknown" without git),
 //   host, started_utc, updated_utc, finished_utc (null until finished; ISO 8601 UTC),
 //   twinflume_version, restarts (how many times the run was resumed from its restart file; wall_s
-//   and cpu_s then sum every part up to its last restart, started_utc is the first part's).
+//   and cpu_s then sum every part up to its last restart, started_utc is the first part's),
+//   branched_from (only in a branch, run_branch.hpp: the run it went on from, and where).
 // restart.h5 (restart_file.hpp) holds the state of a run that is running or paused, so that
 // `twinflume run --resume` goes on from it; a finished run has none.
 #include <chrono>
@@ -62,8 +63,9 @@ public:
             nlohmann::json numerics, int threads);
   // Resumes the folder of a killed or paused run from the `folder` part of its restart file's
   // meta (restart_state()): the CSV series are cut back to their rows at the restart and
-  // appended, snapshots written after it are dropped. Throws std::runtime_error when an output
-  // cannot be resumed.
+  // appended, snapshots written after it are dropped (a state without "snapshots", a branch's
+  // (run_branch.hpp), starts a snapshot file). Throws std::runtime_error when an output cannot
+  // be resumed.
   RunFolder(std::filesystem::path dir, const Scene& scene, std::string solver,
             nlohmann::json numerics, int threads, const nlohmann::json& resume);
   ~RunFolder();  // an unfinished folder is finished as "failed" ("run ended without a status")

@@ -12,6 +12,7 @@
 // Simulation needs time(), steps() and dt(); step() returns the reason when a guard fired.
 #include <chrono>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -28,7 +29,8 @@ namespace tf {
 struct RestartPlan {
   double every_wall_s = 0;  // a restart file this often (wall clock); 0: none
   double stop_at = std::numeric_limits<double>::infinity();  // pause once the scene clock is here
-  bool resumed = false;         // the run goes on from its restart file (no outputs at its start)
+  bool resumed = false;         // the run goes on from a restart file (no outputs at its start):
+  std::filesystem::path branch_from;  // another run folder's (run_branch.hpp), else its own
   double loop_wall_before_s = 0;  // the step loop's wall time of the parts before
 };
 

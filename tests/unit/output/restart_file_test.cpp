@@ -142,13 +142,14 @@ TEST(RestartFile, ARestartOfAnotherRunIsRefusedByKey) {
                                {"commit", "c1"}, {"numerics", {{"alpha", 0.01}}}, {"time_s", 3.0}};
   nlohmann::json same = meta;
   same.erase("time_s");
-  EXPECT_NO_THROW(check_restart_matches("r.h5", meta, same));
+  EXPECT_NO_THROW(check_restart_matches("r.h5", meta, same, "the rule"));
   nlohmann::json other = same;
   other["numerics"]["alpha"] = 0.02;
-  const std::string why = error_of([&] { check_restart_matches("r.h5", meta, other); });
+  const std::string why = error_of([&] { check_restart_matches("r.h5", meta, other, "the rule"); });
   EXPECT_NE(why.find("r.h5"), std::string::npos) << why;
   EXPECT_NE(why.find("numerics"), std::string::npos) << why;
   EXPECT_NE(why.find("0.02"), std::string::npos) << why;
+  EXPECT_NE(why.find("(the rule)"), std::string::npos) << why;
 }
 
 }  // namespace

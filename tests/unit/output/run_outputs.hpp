@@ -1,7 +1,7 @@
 #pragma once
 // What a run folder holds, read back for comparing two runs: a file's bytes, the manifest, and
-// the snapshot file's datasets group by group; and the restart plans of a pause and a resume.
-// For the restart tests of both solvers.
+// the snapshot file's datasets group by group (and its count of groups); and the restart plans
+// of a pause and a resume. For the restart tests of both solvers.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -70,6 +70,15 @@ inline std::string snapshot_contents(const std::filesystem::path& file, std::ini
   }
   H5Fclose(f);
   return out.str();
+}
+
+// How many snapshot groups the file holds.
+inline hsize_t snapshot_count(const std::filesystem::path& file) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5G_info_t info{};
+  H5Gget_info(f, &info);
+  H5Fclose(f);
+  return info.nlinks;
 }
 
 // A run made in parts: run(plan) runs the solver into `dir` with a restart plan. paused:

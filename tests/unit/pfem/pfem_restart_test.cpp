@@ -2,7 +2,7 @@
 // byte (remesh.csv too), also when it paused with a pressure factorisation in reuse; a run
 // killed after its restart goes on from it, its later rows and snapshots cut away. A pause takes
 // the first step that reaches its time; with either pressure solver. A damaged factorisation in
-// the file is refused.
+// the file is refused, and so is a branch (--branch-from), which only SPH runs make.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -137,6 +137,15 @@ TEST(PfemRestart, AKilledRunGoesOnFromItsLastRestart) {
   testing::run_killed_after_restart(dir, run, 0.43, 1.02);
   EXPECT_EQ(manifest_of(dir)["status"], "completed");
   expect_same_outputs(whole(), dir);
+}
+
+TEST(PfemRestart, ABranchIsRefused) {
+  const auto parent = scratch("branch_parent"), branch = scratch("branch");
+  ASSERT_EQ(run(parent, pause_at(0.2)), 0);
+  RestartPlan plan = testing::resume_plan();
+  plan.branch_from = parent;
+  testing::expect_resume_refused(parent, [&] { run(branch, plan); }, {"PFEM", "branch"});
+  EXPECT_FALSE(std::filesystem::exists(branch));
 }
 
 }  // namespace
