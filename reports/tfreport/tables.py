@@ -2,19 +2,30 @@
 metrics.json record rendered generically (all keys, nested dicts as dotted names, lists of
 records as their own tables), so measures added to metrics.json show without code changes."""
 import math
+import os
 
 from .htmlpage import esc, fmt, status_badge
 
 
+def branch_text(provenance):
+    """Where a branched run (`twinflume run --branch-from`) went on from: its rows before that are
+    the parent's."""
+    b = provenance.get("branched_from")
+    if not b:
+        return "-"
+    parent = os.path.splitext(os.path.basename(b.get("scene") or "?"))[0]
+    return f"t = {b['time_s']:.2f} s of {parent} ({str(b.get('commit', '?'))[:7]})"
+
+
 def provenance_table(runs):
     head = ["scene", "solver", "dx (m)", "commit", "started (UTC)", "finished (UTC)", "host", "threads",
-            "version", "scene SHA-256", "run folder"]
+            "version", "scene SHA-256", "branched from", "run folder"]
     out = ["<table><tr>" + "".join(f"<th>{esc(h)}</th>" for h in head) + "</tr>"]
     for r in runs:
         p = r.get("provenance", {})
         cells = [r["scene"], r["solver"], f"{r['dx']:g}", p.get("commit", "?"), p.get("started_utc", "?"),
                  p.get("finished_utc") or "?", p.get("host", "?"), p.get("threads", "?"),
-                 p.get("twinflume_version", "?"), (p.get("scene_sha256") or "?")[:12], r["run_dir"]]
+                 p.get("twinflume_version", "?"), (p.get("scene_sha256") or "?")[:12], branch_text(p), r["run_dir"]]
         out.append("<tr>" + "".join(f"<td>{esc(c)}</td>" for c in cells) + "</tr>")
     out.append("</table>")
     return "".join(out)

@@ -187,7 +187,7 @@ json run_json(const RunEvaluation& e, const std::filesystem::path& out_dir) {
   const double steps = number(m, "steps");
   json provenance = json::object();
   for (const char* key : {"commit", "host", "started_utc", "updated_utc", "finished_utc", "twinflume_version",
-                          "scene_sha256", "numerics", "threads"})
+                          "scene_sha256", "numerics", "threads", "branched_from"})
     if (m.contains(key)) provenance[key] = m[key];
   json r = {{"scene", e.run.scene},
             {"solver", e.run.solver},

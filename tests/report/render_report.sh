@@ -4,9 +4,9 @@
 # focused_impact page states the numbers the fixture built in (the overturning at dx 0.04 m with
 # its air gap and none at 0.1 m, the probe peak, time, suction and impulse of the runs' records,
 # the unstable and the unfinished run not plotted, the variant scene's probes drawn with the
-# scene's), check the index's stability map lists every run with how far the unstable and the
-# unfinished ones got, render both
-# pages with headless Chromium and check each screenshot is a real page (a PNG of some size, with
+# scene's, its branched run's parent named in the provenance), check the index's stability map
+# lists every run with how far the unstable and the unfinished ones got, render both pages with
+# headless Chromium and check each screenshot is a real page (a PNG of some size, with
 # many colours, not blank). Exit 77 (skipped) when chromium is not installed.
 # TWINFLUME_SCREENSHOT=PREFIX keeps the screenshots as PREFIX<page>.png.
 #   Usage: render_report.sh REPORT_FIXTURE TWINFLUME
@@ -90,6 +90,8 @@ check("SPH dx = 0.02 m UNFINISHED not measured (--measure-only)" in plain and "(
       "the unfinished SPH run of the variant is listed as not plotted, with how far it got")
 check(not any(k[0].startswith("SPH dx = 0.02 m") for k in peaks) and "SPH dx = 0.02 m" not in breaking,
       "the unfinished run has no probe peaks and is not searched for breaking")
+check("t = 18.00 s of focused_impact (abcdef0)" in plain,
+      "the provenance table says which run the variant's branched run went on from, and when")
 across = re.search(r"<h2>Probes across the scenes</h2>(.*?)<h2>", text, re.S)
 check(bool(across) and "dx = 0.04 m" in across.group(1) and "<img" in across.group(1),
       "the probes of focused_impact and its variant drawn together at dx 0.04 m, the finest both completed")

@@ -203,6 +203,8 @@ def main(scene_file, sweep):
             run_dir = os.path.join(sweep, "runs", name, solver, f"dx{dx:g}")
             m = write_run(run_dir, file, scene, solver, dx, status, theory)
             runs.append(run_record(sweep, run_dir, name, scene, file, solver, dx, m))
+            if name == VARIANT and status == "completed":  # made as a branch of the scene's run
+                runs[-1]["provenance"]["branched_from"] = {"scene": scene_file, "time_s": 18.0, "commit": "abcdef0123"}
     metrics = {
         "benchmark": "focused_impact (synthetic test data, no solver)", "benchmark_dir": os.path.dirname(scene_file),
         "resolution_set": "custom", "jobs": 1, "threads_per_job": 1, "sweep_wall_s": 42.0,
