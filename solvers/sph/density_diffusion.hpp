@@ -4,8 +4,8 @@
 // term acts between fluid particles only. One interface, three choices (SphDiffusion):
 //  - NoDiffusion: psi' = 0.
 //  - Antuono et al. (2012): psi' = (rho_b - rho_a) - 1/2 (<grad rho>_a + <grad rho>_b) . (x_b - x_a)
-//    with the renormalised gradients <grad rho>^L of compute_renormalised_gradients (an extra
-//    neighbour pass per step).
+//    with the renormalised gradients <grad rho>^L of set_renormalised_gradient (an extra
+//    neighbour pass per step, compute_moment_corrections).
 //  - Fourtakas et al. (2019): psi' = (rho_b - rho_a) - (rho^H_b - rho^H_a), the hydrostatic
 //    difference rho^H_b - rho^H_a = rho0 g (y_a - y_b) / c0^2 for the linear equation of state.
 // The default is Fourtakas: like Antuono it leaves the hydrostatic density field untouched (the
@@ -13,11 +13,7 @@
 // over long wave runs), but it needs no extra pass or 2x2 inversion per particle: the force loop
 // stays a single neighbour sweep, which is what the speed target needs.
 #include <cmath>
-#include <vector>
-
-#include "sph/cell_grid.hpp"
-#include "sph/moment_matrix.hpp"
-#include "sph/particles.hpp"
+#include <cstddef>
 
 namespace tf::sph {
 
@@ -45,37 +41,19 @@ struct AntuonoDiffusion {
 
 // <grad rho>^L_a = L_a sum_b (rho_b - rho_a) grad_a W_ab V_b with the renormalisation matrix
 // L_a = M_a^-1 (moment_matrix.hpp; Randles & Libersky 1996; Antuono et al. 2012), V_b = m_b / rho_b
-// as evaluate_rates sets it; zero where the matrix is near singular (isolated particles). The sums
-// run over the fluid and the wall neighbours, the walls with their extrapolated densities
-// (wall_pressure.hpp, set before this pass): the dummy walls fill the kernel, so M_a stays well
-// conditioned in thin water beside a wall. Over the fluid alone it did not: composite case A at
-// dx 0.025 m went unstable 1.7 s in, at the shoreline on the wall (benchmarks/composite_beach).
-template <class Kernel>
-void compute_renormalised_gradients(const FluidParticles& f, const CellGrid& grid, const WallParticles& w,
-                                    const CellGrid& wall_grid, const Kernel& K,
-                                    std::vector<double>& gx, std::vector<double>& gy) {
-  const std::size_t n = f.size();
-  gx.assign(n, 0.0);
-  gy.assign(n, 0.0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
-    const double rhoa = f.rho[a];
-    double mxx = 0, mxy = 0, myy = 0, bx = 0, by = 0;
-    const auto add_neighbours = [&](const CellGrid& g, const double* x, const double* y, const double* V,
-                                    const double* rho) {
-      detail::add_moment_sums(f.x[a], f.y[a], g, x, y, V, K, mxx, mxy, myy,
-                              [&](std::uint32_t b, double FV, double rx, double ry) {
-                                bx += (rho[b] - rhoa) * FV * rx;
-                                by += (rho[b] - rhoa) * FV * ry;
-                              });
-    };
-    add_neighbours(grid, f.x.data(), f.y.data(), f.V.data(), f.rho.data());
-    add_neighbours(wall_grid, w.x.data(), w.y.data(), w.V.data(), w.rho.data());
-    const double det = mxx * myy - mxy * mxy;
-    if (std::abs(det) < 1e-6 * (mxx * myy + 1e-300)) continue;
-    gx[a] = (myy * bx - mxy * by) / det;
-    gy[a] = (mxx * by - mxy * bx) / det;
-  }
+// as evaluate_rates sets it, from M_a (mxx, mxy, myy) and the sum (bx, by); left zero where the
+// matrix is near singular (isolated particles). The sums (compute_moment_corrections,
+// moment_corrections.hpp) run over the fluid and the wall neighbours, the walls with their
+// extrapolated densities (wall_pressure.hpp, set before): the dummy walls fill the kernel, so M_a
+// stays well conditioned in thin water beside a wall. Over the fluid alone it did not: composite
+// case A at dx 0.025 m went unstable 1.7 s in, at the shoreline on the wall
+// (benchmarks/composite_beach).
+inline void set_renormalised_gradient(double mxx, double mxy, double myy, double bx, double by, double& gx,
+                                      double& gy) {
+  const double det = mxx * myy - mxy * mxy;
+  if (std::abs(det) < 1e-6 * (mxx * myy + 1e-300)) return;
+  gx = (myy * bx - mxy * by) / det;
+  gy = (mxx * by - mxy * bx) / det;
 }
 
 }  // namespace tf::sph

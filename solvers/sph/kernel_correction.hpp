@@ -16,11 +16,8 @@
 //    so the top row keeps the plain gradient and L' never scales a gradient by more than 1/0.55.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
-
-#include "sph/cell_grid.hpp"
-#include "sph/moment_matrix.hpp"
-#include "sph/particles.hpp"
 
 namespace tf::sph {
 
@@ -29,27 +26,18 @@ struct CorrectionMatrices {
   std::vector<double> xx, xy, yy;
 };
 
-template <class Kernel>
-void compute_correction_matrices(const FluidParticles& f, const CellGrid& fluid_grid, const WallParticles& w,
-                                 const CellGrid& wall_grid, const Kernel& K, CorrectionMatrices& L) {
-  const std::size_t n = f.size();
-  L.xx.assign(n, 1.0);
-  L.xy.assign(n, 0.0);
-  L.yy.assign(n, 1.0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
-    double mxx = 0, mxy = 0, myy = 0;
-    detail::add_moment_sums(f.x[a], f.y[a], fluid_grid, f.x.data(), f.y.data(), f.V.data(), K, mxx, mxy, myy);
-    if (detail::add_moment_sums(f.x[a], f.y[a], wall_grid, w.x.data(), w.y.data(), w.V.data(), K, mxx, mxy, myy))
-      continue;  // a wall within the support: plain gradient
-    const double lambda = 0.5 * (mxx + myy) - std::hypot(0.5 * (mxx - myy), mxy);
-    const double weight = std::clamp((lambda - 0.55) / 0.25, 0.0, 1.0);
-    if (weight == 0.0) continue;
-    const double det = mxx * myy - mxy * mxy;
-    L.xx[a] = 1.0 + weight * (myy / det - 1.0);
-    L.xy[a] = weight * (-mxy / det);
-    L.yy[a] = 1.0 + weight * (mxx / det - 1.0);
-  }
+// Sets L'_a from the particle's moment matrix M_a (mxx, mxy, myy; moment_matrix.hpp, summed over
+// the fluid and the walls): the plain gradient (I, as L.assign leaves it) with wall_near, else
+// the blend above. The pass that sums M_a is compute_moment_corrections (moment_corrections.hpp).
+inline void set_correction(CorrectionMatrices& L, std::size_t a, double mxx, double mxy, double myy, bool wall_near) {
+  if (wall_near) return;
+  const double lambda = 0.5 * (mxx + myy) - std::hypot(0.5 * (mxx - myy), mxy);
+  const double weight = std::clamp((lambda - 0.55) / 0.25, 0.0, 1.0);
+  if (weight == 0.0) return;
+  const double det = mxx * myy - mxy * mxy;
+  L.xx[a] = 1.0 + weight * (myy / det - 1.0);
+  L.xy[a] = weight * (-mxy / det);
+  L.yy[a] = 1.0 + weight * (mxx / det - 1.0);
 }
 
 }  // namespace tf::sph

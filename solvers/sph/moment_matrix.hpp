@@ -3,7 +3,7 @@
 // = -sum_b F_ab V_b r_ab r_ab^T with r_ab = x_a - x_b and grad_a W_ab = F_ab r_ab (Randles &
 // Libersky 1996; Bonet & Lok 1999): its inverse corrects the SPH gradient to first order. Shared
 // by the kernel gradient correction (kernel_correction.hpp) and Antuono's renormalised density
-// gradient (density_diffusion.hpp).
+// gradient (density_diffusion.hpp), in one pass (moment_corrections.hpp).
 #include <cmath>
 #include <cstdint>
 

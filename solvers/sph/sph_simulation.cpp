@@ -9,6 +9,7 @@
 #include "sph/fluid_rates.hpp"
 #include "sph/kernel_correction.hpp"
 #include "sph/kernels.hpp"
+#include "sph/moment_corrections.hpp"
 #include "sph/particle_generation.hpp"
 #include "sph/wall_pressure.hpp"
 
@@ -107,17 +108,16 @@ void SphSimulation::evaluate_rates() {
     const bool laminar = o.laminar_viscosity;
     ParticleShifts* shifts = o.shifting == SphShifting::lind ? &shifts_ : nullptr;
     const double inv_w_dx = 1.0 / K.W(numerics_.dx);
-    const CorrectionMatrices* L = nullptr;
-    if (o.kernel_correction) {
-      compute_correction_matrices(fluid_, fluid_grid_, walls_, wall_grid_, K, correction_);
-      L = &correction_;
-    }
+    const bool antuono = o.diffusion == SphDiffusion::antuono;
+    const CorrectionMatrices* L = o.kernel_correction ? &correction_ : nullptr;
+    if (o.kernel_correction || antuono)
+      compute_moment_corrections(fluid_, fluid_grid_, walls_, wall_grid_, K, o.kernel_correction ? &correction_ : nullptr,
+                                 antuono ? &grad_x_ : nullptr, antuono ? &grad_y_ : nullptr);
     switch (o.diffusion) {
       case SphDiffusion::fourtakas:
         return fluid_rates_with(laminar, shifts, inv_w_dx, fluid_, fluid_grid_, walls_, wall_grid_, K,
                                 FourtakasDiffusion{rp_.rho0 * rp_.gravity / rp_.c0_sq}, rp_, L);
       case SphDiffusion::antuono:
-        compute_renormalised_gradients(fluid_, fluid_grid_, walls_, wall_grid_, K, grad_x_, grad_y_);
         return fluid_rates_with(laminar, shifts, inv_w_dx, fluid_, fluid_grid_, walls_, wall_grid_, K,
                                 AntuonoDiffusion{grad_x_.data(), grad_y_.data()}, rp_, L);
       case SphDiffusion::none:

@@ -1,8 +1,10 @@
-// The two users of the kernel moment matrix (moment_matrix.hpp). Kernel gradient correction
+// The two users of the kernel moment matrix (moment_matrix.hpp), in their one pass
+// (moment_corrections.hpp), which gives each the same with the other on or off. Kernel gradient correction
 // (kernel_correction.hpp): inside a disordered block the corrected gradient of a linear field is
 // exact (the plain SPH gradient is not); at the free surface and next to a wall the plain
 // gradient is kept. Antuono's renormalised density gradient (density_diffusion.hpp): exact for a
 // linear density field inside the same block, and bounded in a film one particle thick on a bed.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -12,9 +14,8 @@
 #include <gtest/gtest.h>
 
 #include "sph/cell_grid.hpp"
-#include "sph/density_diffusion.hpp"
-#include "sph/kernel_correction.hpp"
 #include "sph/kernels.hpp"
+#include "sph/moment_corrections.hpp"
 #include "sph/particles.hpp"
 
 namespace tf::sph {
@@ -90,7 +91,7 @@ TEST(KernelCorrection, MakesTheGradientOfALinearFieldExactInsideADisorderedBlock
   const Block b = disordered_block(0.2);
   const WendlandC2 K(h);
   CorrectionMatrices L;
-  compute_correction_matrices(b.fluid, b.grid, b.walls, b.wall_grid, K, L);
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, K, &L, nullptr, nullptr);
   double worst_plain = 0, worst_corrected = 0;
   int checked = 0;
   for (std::size_t a = 0; a < b.fluid.size(); ++a) {
@@ -109,7 +110,7 @@ TEST(KernelCorrection, IsBlendedOutAtTheFreeSurface) {
   const Block b = disordered_block(0.0);
   const WendlandC2 K(h);
   CorrectionMatrices L;
-  compute_correction_matrices(b.fluid, b.grid, b.walls, b.wall_grid, K, L);
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, K, &L, nullptr, nullptr);
   for (std::size_t a = 0; a < b.fluid.size(); ++a) {
     const bool top_row = b.fluid.y[a] > (n - 1) * dx, side = b.fluid.x[a] < 4 * h || b.fluid.x[a] > n * dx - 4 * h;
     if (!top_row || side) continue;
@@ -124,7 +125,7 @@ TEST(KernelCorrection, KeepsThePlainGradientNextToAWall) {
   const Block b = disordered_block(0.2, true);
   const WendlandC2 K(h);
   CorrectionMatrices L;
-  compute_correction_matrices(b.fluid, b.grid, b.walls, b.wall_grid, K, L);
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, K, &L, nullptr, nullptr);
   int near_bed = 0, corrected_above = 0;
   for (std::size_t a = 0; a < b.fluid.size(); ++a) {
     const bool side = b.fluid.x[a] < 4 * h || b.fluid.x[a] > n * dx - 4 * h;
@@ -150,7 +151,7 @@ TEST(RenormalisedDensityGradient, IsExactForALinearDensityInsideADisorderedBlock
   const Vec2 exact(3.0, -2.0);  // kg/m4
   for (std::size_t a = 0; a < b.fluid.size(); ++a) b.fluid.rho[a] = rho0 + exact.x() * b.fluid.x[a] + exact.y() * b.fluid.y[a];
   std::vector<double> gx, gy;
-  compute_renormalised_gradients(b.fluid, b.grid, b.walls, b.wall_grid, WendlandC2(h), gx, gy);
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, WendlandC2(h), nullptr, &gx, &gy);
   int checked = 0;
   for (std::size_t a = 0; a < b.fluid.size(); ++a) {
     if (!interior(b.fluid, a)) continue;
@@ -182,7 +183,7 @@ TEST(RenormalisedDensityGradient, StaysBoundedInAFilmOnABed) {
   };
   const auto worst_error = [&](const Block& b) {
     std::vector<double> gx, gy;
-    compute_renormalised_gradients(b.fluid, b.grid, b.walls, b.wall_grid, WendlandC2(h), gx, gy);
+    compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, WendlandC2(h), nullptr, &gx, &gy);
     double worst = 0;
     for (std::size_t a = 0; a < b.fluid.size(); ++a) {
       if (b.fluid.x[a] < 2 * h + dx || b.fluid.x[a] > n * dx - 2 * h - dx) continue;
@@ -194,6 +195,27 @@ TEST(RenormalisedDensityGradient, StaysBoundedInAFilmOnABed) {
   std::printf("worst error x dx / eps: with the bed %.3g, over the fluid alone %.3g\n", with_bed, fluid_only);
   EXPECT_LT(with_bed, 1.0);
   EXPECT_GT(fluid_only, 3 * with_bed);
+}
+
+TEST(MomentCorrections, BothInOnePassGiveWhatEachGivesAlone) {
+  Block b = disordered_block(0.2, true);
+  const auto linear = [](double x, double y) { return rho0 + 3.0 * x - 2.0 * y; };
+  for (std::size_t a = 0; a < b.fluid.size(); ++a) b.fluid.rho[a] = linear(b.fluid.x[a], b.fluid.y[a]);
+  b.walls.rho.resize(b.walls.size());
+  for (std::size_t k = 0; k < b.walls.size(); ++k) b.walls.rho[k] = linear(b.walls.x[k], b.walls.y[k]);
+  const WendlandC2 K(h);
+  CorrectionMatrices both_L, alone_L;
+  std::vector<double> both_gx, both_gy, alone_gx, alone_gy;
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, K, &both_L, &both_gx, &both_gy);
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, K, &alone_L, nullptr, nullptr);
+  compute_moment_corrections(b.fluid, b.grid, b.walls, b.wall_grid, K, nullptr, &alone_gx, &alone_gy);
+  EXPECT_EQ(both_L.xx, alone_L.xx);
+  EXPECT_EQ(both_L.xy, alone_L.xy);
+  EXPECT_EQ(both_L.yy, alone_L.yy);
+  EXPECT_EQ(both_gx, alone_gx);
+  EXPECT_EQ(both_gy, alone_gy);
+  EXPECT_NE(std::count(alone_L.xx.begin(), alone_L.xx.end(), 1.0), static_cast<long>(alone_L.xx.size()));
+  EXPECT_NE(std::count(alone_gx.begin(), alone_gx.end(), 0.0), static_cast<long>(alone_gx.size()));
 }
 
 }  // namespace
