@@ -14,7 +14,8 @@ def branch_text(provenance):
     if not b:
         return "-"
     parent = os.path.splitext(os.path.basename(b.get("scene") or "?"))[0]
-    return f"t = {b['time_s']:.2f} s of {parent} ({str(b.get('commit', '?'))[:7]})"
+    commit = str(b.get("commit", "?"))
+    return f"t = {b['time_s']:.2f} s of {parent} ({commit[:7]}{'-dirty' if commit.endswith('-dirty') else ''})"
 
 
 def provenance_table(runs):
