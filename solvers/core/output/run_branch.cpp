@@ -2,29 +2,20 @@
 
 #include <fstream>
 #include <stdexcept>
-#include <utility>
-#include <vector>
+#include <string>
 
 #include "core/output/run_folder.hpp"
 
 namespace tf {
 namespace {
 
-// Copies the first `bytes` of the parent's series (still streamed as .part, or finished) to
-// `to` (a .part file).
-void copy_rows(const std::filesystem::path& parent, const std::string& name, std::uintmax_t bytes,
-               const std::filesystem::path& to) {
+// The parent's series `name`, still streamed as .part or finished, copied whole to `to` (a
+// .part file): RunFolder's resuming constructor cuts it back to its rows at the restart (and
+// says so when it is shorter).
+void copy_series(const std::filesystem::path& parent, const std::string& name, const std::filesystem::path& to) {
   std::filesystem::path from = parent / (name + ".part");
   if (!std::filesystem::exists(from)) from = parent / name;
-  std::ifstream in(from, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot branch: " + from.string() + " is missing");
-  std::vector<char> rows(bytes);
-  if (!in.read(rows.data(), static_cast<std::streamsize>(bytes)))
-    throw std::runtime_error("cannot branch: " + from.string() + " is shorter than at the restart (" +
-                             std::to_string(bytes) + " bytes)");
-  std::ofstream out(to, std::ios::binary | std::ios::trunc);
-  if (!out.write(rows.data(), static_cast<std::streamsize>(bytes)) || !out.flush())
-    throw std::runtime_error("cannot write " + to.string());
+  std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing);
 }
 
 // The parent's scene file as its manifest names it (null without one).
@@ -59,10 +50,9 @@ nlohmann::json start_branch_folder(const std::filesystem::path& parent, const st
   state.erase("snapshots");  // the branch's own start from here
   std::filesystem::create_directories(dir);
   std::filesystem::remove(restart_file_of(dir));  // of an earlier run in dir
-  for (const auto& [name, bytes_key] : {std::pair{"gauges.csv", "gauges_bytes"}, std::pair{"probes.csv", "probes_bytes"},
-                                         std::pair{"series.csv", "series_bytes"}}) {
+  for (const std::string name : {"gauges.csv", "probes.csv", "series.csv"}) {
     std::filesystem::remove(dir / name);  // an earlier run's finished series
-    copy_rows(parent, name, state.at(bytes_key).get<std::uintmax_t>(), dir / (std::string(name) + ".part"));
+    copy_series(parent, name, dir / (name + ".part"));
   }
   return state;
 }

@@ -18,8 +18,8 @@ namespace tf {
 
 // Starts `dir` as a branch of the run folder `parent` whose restart file is `restart` (its solver
 // and dx checked by the caller, run_start.hpp): removes what an earlier run left in dir, copies
-// the parent's CSV rows up to the restart into dir's .part files, and returns the folder state
-// for RunFolder's resuming constructor. Throws std::runtime_error naming the file and what is
+// the parent's CSV series into dir's .part files (the resuming constructor cuts them back to the
+// restart), and returns the folder state for RunFolder's resuming constructor. Throws std::runtime_error naming the file and what is
 // wrong (dir unchanged when dir is parent or the meta is bad).
 nlohmann::json start_branch_folder(const std::filesystem::path& parent, const std::filesystem::path& dir,
                                    const RestartReader& restart);
