@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/output/restart_file.hpp"
+#include "core/output/run_folder.hpp"
 
 namespace tf {
 namespace {
@@ -58,7 +59,7 @@ RunInspection inspect_run(const std::filesystem::path& run_dir, const RunInputs&
     return {RunVerdict::run, "status " + (status.empty() ? std::string("missing") : status) +
                                  (status == "running" ? " (the run was killed) and no restart file" : "")};
   if (!restart_time)
-    for (const char* csv : {"gauges.csv", "probes.csv", "series.csv"})
+    for (const char* csv : kSeriesCsvFiles)
       if (!std::filesystem::exists(run_dir / csv))
         return {RunVerdict::run, std::string(csv) + " missing (only its .part was written)"};
   if (text_of(m, "scene_sha256") != expected.scene_sha256) return {RunVerdict::run, "the scene file changed"};

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 
+#include "core/output/run_folder.hpp"
 #include "core/reference/csv_reference.hpp"
 #include "core/scene/scene.hpp"
 
@@ -29,13 +30,13 @@ double drift_of(const std::filesystem::path& series_csv) {
 
 // The transient measures from gauges.csv (and probes.csv when the kind needs it).
 TransientMetrics measure_transient(const std::filesystem::path& dir, const Scene& scene, const TransientReference& ref) {
-  const TextTable gauges = read_csv_table(dir / "gauges.csv");
+  const TextTable gauges = read_csv_table(dir / kGaugesCsv);
   RunSeries series;
   series.gauge_t = gauges.column("time_s");
   for (const Gauge& g : scene.gauges) series.gauges.push_back(gauges.column(g.name));
   std::optional<TextTable> probes;
   if (measures_probes(ref) && !scene.probes.empty()) {
-    probes = read_csv_table(dir / "probes.csv");
+    probes = read_csv_table(dir / kProbesCsv);
     series.probe_t = probes->column("time_s");
     for (const PressureProbe& p : scene.probes) series.probes.push_back(probes->column(p.name));
   }
@@ -61,7 +62,7 @@ RunEvaluation evaluate_run(const PlannedRun& run, const Scene& scene, const Regu
   }
   if (e.status == "failed") return e;
 
-  e.fluid_amount_drift = drift_of(run.run_dir / "series.csv");
+  e.fluid_amount_drift = drift_of(run.run_dir / kSeriesCsv);
   if (e.status != "completed") return e;
   if (transient) {
     e.transient = measure_transient(run.run_dir, scene, *transient);
@@ -69,7 +70,7 @@ RunEvaluation evaluate_run(const PlannedRun& run, const Scene& scene, const Regu
   }
   if (regular == nullptr) return e;
 
-  const TextTable gauges = read_csv_table(run.run_dir / "gauges.csv");
+  const TextTable gauges = read_csv_table(run.run_dir / kGaugesCsv);
   const auto& t = gauges.column("time_s");
   std::vector<double> x, heights;
   for (std::size_t g = 0; g < scene.gauges.size(); ++g) {

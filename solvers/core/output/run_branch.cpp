@@ -50,7 +50,7 @@ nlohmann::json start_branch_folder(const std::filesystem::path& parent, const st
   state.erase("snapshots");  // the branch's own start from here
   std::filesystem::create_directories(dir);
   std::filesystem::remove(restart_file_of(dir));  // of an earlier run in dir
-  for (const std::string name : {"gauges.csv", "probes.csv", "series.csv"}) {
+  for (const std::string name : kSeriesCsvFiles) {
     std::filesystem::remove(dir / name);  // an earlier run's finished series
     copy_series(parent, name, dir / (name + ".part"));
   }

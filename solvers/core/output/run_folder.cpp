@@ -82,9 +82,9 @@ RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string 
   const auto gauge_columns = time_and(names_of(scene.gauges));
   const auto probe_columns = time_and(names_of(scene.probes));
   try {
+    std::uintmax_t gauges_bytes = 0, probes_bytes = 0, series_bytes = 0;  // a resumed series' length
     if (resume) {
       const nlohmann::json& r = *resume;
-      std::uintmax_t gauges_bytes = 0, probes_bytes = 0, series_bytes = 0;
       try {
         base_["started_utc"] = r.at("started_utc");
         wall_before_s_ = r.at("wall_s").get<double>();
@@ -96,20 +96,20 @@ RunFolder::RunFolder(std::filesystem::path dir, const Scene& scene, std::string 
       } catch (const nlohmann::json::exception& e) {
         throw std::runtime_error("cannot resume " + dir_.string() + ": bad restart state (" + e.what() + ")");
       }
-      gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", gauge_columns, gauges_bytes);
-      probes_ = std::make_unique<CsvSeriesWriter>(dir_ / "probes.csv", probe_columns, probes_bytes);
-      series_ = std::make_unique<CsvSeriesWriter>(dir_ / "series.csv", series_columns(), series_bytes);
       if (r.contains("branched_from")) base_["branched_from"] = r["branched_from"];
-      snapshots_ = r.contains("snapshots")  // a branch has none of its parent's
-                       ? std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf", r["snapshots"])
-                       : std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf");
     } else {
       std::filesystem::remove(restart_path());  // of an earlier run in this folder
-      gauges_ = std::make_unique<CsvSeriesWriter>(dir_ / "gauges.csv", gauge_columns);
-      probes_ = std::make_unique<CsvSeriesWriter>(dir_ / "probes.csv", probe_columns);
-      series_ = std::make_unique<CsvSeriesWriter>(dir_ / "series.csv", series_columns());
-      snapshots_ = std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf");
     }
+    const auto open_series = [&](const char* name, std::vector<std::string> columns, std::uintmax_t bytes) {
+      return resume ? std::make_unique<CsvSeriesWriter>(dir_ / name, std::move(columns), bytes)
+                    : std::make_unique<CsvSeriesWriter>(dir_ / name, std::move(columns));
+    };
+    gauges_ = open_series(kGaugesCsv, gauge_columns, gauges_bytes);
+    probes_ = open_series(kProbesCsv, probe_columns, probes_bytes);
+    series_ = open_series(kSeriesCsv, series_columns(), series_bytes);
+    snapshots_ = resume && resume->contains("snapshots")  // a branch has none of its parent's
+                     ? std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf", (*resume)["snapshots"])
+                     : std::make_unique<SnapshotWriter>(dir_ / "snapshots.h5", dir_ / "snapshots.xdmf");
     write_manifest(manifest(RunStatus::running, "", 0, last_counters_));
   } catch (...) {
     abandon_outputs();  // no output of a run that never started may look complete

@@ -26,6 +26,7 @@
 //   branched_from (only in a branch, run_branch.hpp: the run it went on from, and where).
 // restart.h5 (restart_file.hpp) holds the state of a run that is running or paused, so that
 // `twinflume run --resume` goes on from it; a finished run has none.
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -129,6 +130,12 @@ nlohmann::json run_identity(const Scene& scene, const std::string& solver, const
 // The scene's digest, the manifest's scene_sha256: of its file, or of the file and the bases it
 // extends (sha256_of_files).
 std::string scene_sha256(const Scene& scene);
+
+// The names of the CSV series above.
+inline constexpr const char* kGaugesCsv = "gauges.csv";
+inline constexpr const char* kProbesCsv = "probes.csv";
+inline constexpr const char* kSeriesCsv = "series.csv";
+inline constexpr std::array<const char*, 3> kSeriesCsvFiles{kGaugesCsv, kProbesCsv, kSeriesCsv};
 
 // Column names of series.csv, in order.
 const std::vector<std::string>& series_columns();
