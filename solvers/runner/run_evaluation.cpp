@@ -45,6 +45,11 @@ TransientMetrics measure_transient(const std::filesystem::path& dir, const Scene
 
 }  // namespace
 
+double RunEvaluation::manifest_number(const char* key) const {
+  const auto it = manifest.find(key);
+  return it != manifest.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
 RunEvaluation evaluate_run(const PlannedRun& run, const Scene& scene, const RegularReference* regular,
                            const TransientReference* transient, bool reused) {
   RunEvaluation e;

@@ -30,6 +30,9 @@ struct RunEvaluation {
   std::optional<TransientMetrics> transient;      // transient scenes
   double fluid_amount_drift = 0;  // (last - first) / first of series.csv's fluid_amount; NaN if unknown
   bool reused = false;            // kept from an earlier sweep by the resume rule
+
+  // The manifest's number under key; NaN when it has none.
+  double manifest_number(const char* key) const;
 };
 
 // regular / transient: the scene's reference, or null (no gauge measures then; at most one is
