@@ -3,7 +3,7 @@
 (manifest.json, gauges.csv, probes.csv, series.csv, snapshots.h5 laid out as
 solvers/core/output/snapshot_writer.hpp says) below runs/<scene>/<solver>/dx<dx>/ as
 solvers/runner/sweep_plan.hpp lays them out, and metrics.json with the keys of
-solvers/runner/metrics_files.cpp. No solver is involved; every number is set here:
+solvers/runner/metrics_json.cpp. No solver is involved; every number is set here:
 - gauges: the theory CSV (theory/focused_impact.csv, written before by `twinflume theory`)
   scaled by 1 + eps and delayed per run;
 - probes: a Gaussian impact pulse of PEAK_PA at PEAK_T on FP1 (half that on FP2) and a suction
